@@ -1,0 +1,28 @@
+#pragma once
+// The `grasptune` command line. Each subcommand lives in its own file and
+// registers itself on the top-level CLI11 app through an Add*Command function.
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace grasptune {
+
+int RunCli(int argc, char** argv);
+
+// Each Add*Command adds a subcommand; its callback runs the command and throws
+// grasptune::Error on bad input (RunCli prints it and returns 1).
+void AddGenerateCommand(CLI::App& app);
+void AddPreviewCommand(CLI::App& app);
+void AddStatsCommand(CLI::App& app);
+void AddTrainCommand(CLI::App& app);
+void AddEvalCommand(CLI::App& app);
+void AddEstimateCommand(CLI::App& app);
+void AddReproduceCommand(CLI::App& app);
+
+// Parses "start:step:stop" (inclusive) or "a,b,c" into values; throws Error
+// naming `option` when empty or malformed.
+std::vector<double> ParseRange(const std::string& text, const std::string& option);
+// Parses "WxH" into width and height.
+std::pair<int, int> ParseSize(const std::string& text, const std::string& option);
+std::vector<std::string> SplitList(const std::string& text);
+
+}  // namespace grasptune
