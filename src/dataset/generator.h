@@ -1,0 +1,43 @@
+#pragma once
+// Generates the synthetic data set: for each class, `actions` reach-to-grasp
+// actions, each rendered from every (azimuth, elevation) view.
+// Same options and seed give the same bytes whatever the thread count.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "dataset/dataset.h"
+#include "grasp/action.h"
+#include "render/renderer.h"
+
+namespace grasptune {
+
+struct GenerateOptions {
+  std::vector<std::string> classes{"PG", "WH"};
+  std::vector<double> azimuths_deg{-80, -60, -40, -20, 0, 20, 40, 60, 80};
+  std::vector<double> elevations_deg{0};
+  int actions = 20;  // per class
+  ActionOptions action;
+  RenderOptions render;
+  bool render_object = false;
+  uint64_t seed = 1;
+  std::string hand_path;  // empty: HandModel::DefaultPath()
+  int threads = 0;        // 0: all cores
+
+  bool IsValid(std::string* error) const;
+  std::string ToJson() const;  // stored in the file; also the cache key
+};
+
+struct GenerateSummary {
+  long frames = 0;
+  int actions = 0;
+  double seconds = 0;
+  double frames_per_second() const { return seconds > 0 ? frames / seconds : 0; }
+  std::string BriefReport() const;
+};
+
+// `progress(done, total)` is called as frames complete (may be null).
+Dataset GenerateDataset(const GenerateOptions& options, GenerateSummary* summary = nullptr,
+                        const std::function<void(long, long)>& progress = nullptr);
+
+}  // namespace grasptune
