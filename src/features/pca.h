@@ -1,0 +1,32 @@
+#pragma once
+// Principal component analysis of images: centred, D components. Uses the
+// Gram matrix when N < P, else the P x P covariance (or a randomized SVD).
+#include "features/feature_extractor.h"
+
+namespace grasptune {
+
+class Pca : public FeatureExtractor {
+ public:
+  explicit Pca(int components = 30) : components_(components) {}
+  std::string name() const override { return "pca"; }
+  int input_dim() const override { return static_cast<int>(mean_.size()); }
+  int output_dim() const override { return components_; }
+  void Fit(const Eigen::Ref<const RowMatrixXf>& images, std::mt19937_64& rng) override;
+  void Transform(const Eigen::Ref<const RowMatrixXf>& images,
+                 Eigen::Ref<RowMatrixXf> features) const override;
+  RowMatrixXf Reconstruct(const Eigen::Ref<const RowMatrixXf>& features) const;  // N x P
+  void Save(ArchiveWriter& out) const override;
+  static std::unique_ptr<Pca> Load(ArchiveReader& in);
+
+  const Eigen::VectorXf& mean() const { return mean_; }           // P
+  const RowMatrixXf& basis() const { return basis_; }             // D x P, orthonormal rows
+  const Eigen::VectorXd& explained_variance_ratio() const { return evr_; }  // D
+
+ private:
+  int components_;
+  Eigen::VectorXf mean_;
+  RowMatrixXf basis_;
+  Eigen::VectorXd evr_;
+};
+
+}  // namespace grasptune

@@ -1,0 +1,34 @@
+#pragma once
+// What every optimizer minimises: a loss and its gradient over one flat
+// parameter vector (the ensmallen pattern). Networks provide these over a data
+// set; optimizers never know which network they train.
+#include <Eigen/Core>
+
+namespace grasptune {
+
+class DifferentiableFunction {
+ public:
+  virtual ~DifferentiableFunction() = default;
+  virtual int num_parameters() const = 0;
+  virtual double Evaluate(const Eigen::VectorXd& w) const = 0;
+  // Returns the loss and writes the gradient (resized to num_parameters()).
+  virtual double EvaluateWithGradient(const Eigen::VectorXd& w, Eigen::VectorXd* gradient) const = 0;
+  // Mini-batch access for stochastic optimizers (Adam). Default: one batch.
+  virtual int num_batches(int /*batch_size*/) const { return 1; }
+  virtual double EvaluateBatchWithGradient(const Eigen::VectorXd& w, int /*batch*/,
+                                           int /*batch_size*/, Eigen::VectorXd* gradient) const {
+    return EvaluateWithGradient(w, gradient);
+  }
+  virtual void Shuffle(unsigned long long /*seed*/) const {}
+};
+
+struct GradientCheckResult {
+  double max_abs_error = 0, max_rel_error = 0;
+  int worst_index = -1;
+  bool ok = false;
+};
+// Central finite differences against EvaluateWithGradient at w.
+GradientCheckResult CheckGradient(const DifferentiableFunction& f, const Eigen::VectorXd& w,
+                                  double step = 1e-6, double rel_tolerance = 1e-5);
+
+}  // namespace grasptune

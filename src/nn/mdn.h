@@ -1,0 +1,76 @@
+#pragma once
+// Mixture Density Network (Bishop 1994): a two-layer tanh MLP whose outputs
+// parametrise K spherical Gaussian kernels over Ndof targets. Mixing
+// coefficients by softmax, widths by exp (with a floor), means linear.
+#include <Eigen/Core>
+#include <random>
+
+#include "nn/function.h"
+#include "nn/mlp.h"  // TrainOptions
+#include "nn/standardizer.h"
+
+namespace grasptune {
+
+struct Mixture {
+  Eigen::MatrixXd priors;               // N x K, rows sum to 1
+  Eigen::MatrixXd sigmas;               // N x K, raw target units
+  std::vector<Eigen::MatrixXd> means;   // K matrices N x Ndof, raw target units
+};
+
+class Mdn {
+ public:
+  Mdn() = default;
+  Mdn(int inputs, int hidden, int kernels, int outputs);
+  int inputs() const { return inputs_; }
+  int hidden() const { return hidden_; }
+  int kernels() const { return kernels_; }
+  int outputs() const { return outputs_; }
+  int num_parameters() const;
+  Eigen::VectorXd& parameters() { return w_; }
+  const Eigen::VectorXd& parameters() const { return w_; }
+  // Random first layer; output biases from a Gaussian mixture fitted to the
+  // (standardised) targets, as Netlab does.
+  void Init(const Eigen::MatrixXd& standardized_targets, std::mt19937_64& rng);
+  // Raw inputs (N x inputs) -> the mean of the most probable kernel (N x outputs).
+  Eigen::MatrixXd PredictMostProbable(const Eigen::MatrixXd& x) const;
+  Mixture PredictMixture(const Eigen::MatrixXd& x) const;
+  // Mean negative log-likelihood per sample on raw data (in standardised target space).
+  double MeanNegLogLikelihood(const Eigen::MatrixXd& x, const Eigen::MatrixXd& t) const;
+  Standardizer& input_standardizer() { return in_; }
+  Standardizer& target_standardizer() { return out_; }
+  const Standardizer& input_standardizer() const { return in_; }
+  const Standardizer& target_standardizer() const { return out_; }
+  double sigma_floor() const { return sigma_floor_; }
+  void Save(ArchiveWriter& out) const;
+  static Mdn Load(ArchiveReader& in);
+
+ private:
+  int inputs_ = 0, hidden_ = 0, kernels_ = 0, outputs_ = 0;
+  double sigma_floor_ = 1e-3;
+  Eigen::VectorXd w_;
+  Standardizer in_, out_;
+};
+
+// Negative log-likelihood (summed) over standardised data, with log-sum-exp.
+class MdnLoss : public DifferentiableFunction {
+ public:
+  MdnLoss(const Mdn& model, Eigen::MatrixXd x, Eigen::MatrixXd t);
+  int num_parameters() const override;
+  double Evaluate(const Eigen::VectorXd& w) const override;
+  double EvaluateWithGradient(const Eigen::VectorXd& w, Eigen::VectorXd* g) const override;
+  int num_batches(int batch_size) const override;
+  double EvaluateBatchWithGradient(const Eigen::VectorXd& w, int batch, int batch_size,
+                                   Eigen::VectorXd* g) const override;
+  void Shuffle(unsigned long long seed) const override;
+
+ private:
+  const Mdn& model_;
+  Eigen::MatrixXd x_, t_;
+  mutable std::vector<int> order_;
+};
+
+TrainingSummary TrainMdn(Mdn& model, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t,
+                         const Eigen::MatrixXd& x_val, const Eigen::MatrixXd& t_val,
+                         const TrainOptions& options);
+
+}  // namespace grasptune

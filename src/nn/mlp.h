@@ -1,0 +1,72 @@
+#pragma once
+// Multilayer perceptron: tanh hidden layers, linear outputs, sum-of-squares
+// loss. Inputs and targets are standardised inside the model.
+#include <Eigen/Core>
+#include <random>
+#include <vector>
+
+#include "nn/function.h"
+#include "nn/optimizer.h"
+#include "nn/standardizer.h"
+
+namespace grasptune {
+
+class Mlp {
+ public:
+  Mlp() = default;
+  explicit Mlp(std::vector<int> layer_sizes);  // e.g. {16, 9, 30}
+  const std::vector<int>& layer_sizes() const { return sizes_; }
+  int num_parameters() const;
+  Eigen::VectorXd& parameters() { return w_; }
+  const Eigen::VectorXd& parameters() const { return w_; }
+  void InitRandom(std::mt19937_64& rng);  // Nguyen-Widrow-like scaled uniform
+  // Raw inputs (N x in) -> raw outputs (N x out), standardisation applied.
+  Eigen::MatrixXd Predict(const Eigen::MatrixXd& x) const;
+  Standardizer& input_standardizer() { return in_; }
+  Standardizer& target_standardizer() { return out_; }
+  const Standardizer& input_standardizer() const { return in_; }
+  const Standardizer& target_standardizer() const { return out_; }
+  void Save(ArchiveWriter& out) const;
+  static Mlp Load(ArchiveReader& in);
+
+ private:
+  std::vector<int> sizes_;
+  Eigen::VectorXd w_;
+  Standardizer in_, out_;
+};
+
+// Sum-of-squares loss of an MLP over standardised data (0.5 * sum ||y - t||^2).
+class MlpLoss : public DifferentiableFunction {
+ public:
+  // x, t are already standardised (use the model's standardizers).
+  MlpLoss(const Mlp& model, Eigen::MatrixXd x, Eigen::MatrixXd t);
+  int num_parameters() const override;
+  double Evaluate(const Eigen::VectorXd& w) const override;
+  double EvaluateWithGradient(const Eigen::VectorXd& w, Eigen::VectorXd* g) const override;
+  int num_batches(int batch_size) const override;
+  double EvaluateBatchWithGradient(const Eigen::VectorXd& w, int batch, int batch_size,
+                                   Eigen::VectorXd* g) const override;
+  void Shuffle(unsigned long long seed) const override;
+
+ private:
+  const Mlp& model_;
+  Eigen::MatrixXd x_, t_;
+  mutable std::vector<int> order_;
+};
+
+struct TrainOptions {
+  OptimizerType optimizer = OptimizerType::kRprop;
+  OptimizerOptions optimizer_options;
+  int restarts = 1;  // random restarts; the best validation loss wins
+  unsigned long long seed = 1;
+};
+
+// Fits standardizers on (x, t), initialises from seed, trains with early
+// stopping on (x_val, t_val) when given (non-empty). Raw (unstandardised) data.
+TrainingSummary TrainMlp(Mlp& model, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t,
+                         const Eigen::MatrixXd& x_val, const Eigen::MatrixXd& t_val,
+                         const TrainOptions& options);
+// Mean sum-of-squares error per sample on raw data (in raw target units).
+double MlpMeanSquaredError(const Mlp& model, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t);
+
+}  // namespace grasptune
