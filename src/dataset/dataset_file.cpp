@@ -1,0 +1,130 @@
+// HDF5 layout of a Dataset (see dataset.h). Images are chunked (64 frames) and
+// deflated at level 1: mostly-black hand images shrink about tenfold at a cost
+// that the parallel chunk compression keeps far below the generation time.
+#include <cmath>
+#include <filesystem>
+
+#include "dataset/dataset.h"
+#include "dataset/hdf5_file.h"
+#include "util/atomic_file.h"
+#include "util/error.h"
+
+namespace grasptune {
+namespace fs = std::filesystem;
+
+namespace {
+constexpr hsize_t kChunkImages = 64;
+constexpr int kGzipLevel = 1;
+constexpr hsize_t kLabelChunk = 4096;
+
+// Labels are tiny; chunk them only when long enough for deflate to help.
+std::vector<hsize_t> LabelChunk(hsize_t n, hsize_t columns = 0) {
+  if (n < kLabelChunk) return {};
+  if (columns) return {kLabelChunk, columns};
+  return {kLabelChunk};
+}
+}  // namespace
+
+void WriteDataset(const fs::path& path, const Dataset& data) {
+  const std::string name = path.string();
+  data.Validate(name);
+  if (data.size() == 0) Fail("refusing to write '{}': the data set has no frames", name);
+  CheckWritable(path, "data set file");
+  h5::SilenceErrors();
+  AtomicFile out(path);
+  {
+    const std::string tmp = out.temp_path().string();
+    h5::Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+    h5::Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT), H5Fclose);
+    if (!file.valid()) Fail("cannot create data set file '{}'", tmp);
+    const hid_t f = file.get();
+    const hsize_t n = data.size();
+    h5::WriteImages(f, "images", data.images.data(), n, data.height, data.width, kChunkImages,
+                    kGzipLevel, name);
+    h5::WriteArray(f, "joints", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, {n, hsize_t(kNumAngles)},
+                   data.joints.data(), LabelChunk(n, kNumAngles), kGzipLevel, name);
+    auto ints = [&](const char* key, const std::vector<int32_t>& v) {
+      h5::WriteArray(f, key, H5T_STD_I32LE, H5T_NATIVE_INT32, {n}, v.data(), LabelChunk(n),
+                     kGzipLevel, name);
+    };
+    auto floats = [&](const char* key, const std::vector<float>& v) {
+      h5::WriteArray(f, key, H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, {n}, v.data(), LabelChunk(n),
+                     kGzipLevel, name);
+    };
+    ints("grasp_class", data.grasp_class);
+    floats("view_azimuth_deg", data.view_azimuth_deg);
+    floats("view_elevation_deg", data.view_elevation_deg);
+    ints("action", data.action);
+    ints("frame", data.frame);
+    h5::WriteStringArrayAttribute(f, "joint_names", data.joint_names, name);
+    h5::WriteStringArrayAttribute(f, "class_names", data.class_names, name);
+    h5::WriteStringAttribute(f, "generator_options", data.generator_options_json, name);
+    h5::WriteU64Attribute(f, "seed", data.seed, name);
+    h5::WriteStringAttribute(f, "grasptune_version", data.version, name);
+    h5::WriteI32Attribute(f, "width", data.width, name);
+    h5::WriteI32Attribute(f, "height", data.height, name);
+    if (H5Fflush(f, H5F_SCOPE_GLOBAL) < 0) Fail("cannot write data set file '{}'", tmp);
+    file.Reset();
+  }
+  out.Commit();
+}
+
+Dataset ReadDataset(const fs::path& path) {
+  const std::string name = path.string();
+  std::error_code ec;
+  if (!fs::exists(path, ec)) Fail("data set file '{}' does not exist", name);
+  if (fs::is_directory(path, ec)) Fail("data set file '{}' is a directory", name);
+  h5::SilenceErrors();
+  if (H5Fis_hdf5(name.c_str()) <= 0) Fail("data set file '{}' is not an HDF5 file", name);
+  h5::Handle file(H5Fopen(name.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.valid()) Fail("cannot open data set file '{}' (damaged HDF5 file?)", name);
+  const hid_t f = file.get();
+
+  Dataset d;
+  const auto image_dims = h5::Dims(f, "images", name);
+  if (image_dims.size() != 3 || image_dims[1] == 0 || image_dims[2] == 0)
+    Fail("data set file '{}': dataset 'images' must have shape [N,H,W]", name);
+  const size_t n = image_dims[0];
+  d.height = static_cast<int>(image_dims[1]);
+  d.width = static_cast<int>(image_dims[2]);
+  auto expect = [&](const char* key, std::vector<hsize_t> want) {
+    auto have = h5::Dims(f, key, name);
+    if (have != want) {
+      std::string shape;
+      for (auto v : have) shape += (shape.empty() ? "" : ",") + std::to_string(v);
+      Fail("data set file '{}': dataset '{}' has shape [{}], expected [{}{}]", name, key, shape,
+           n, want.size() == 2 ? ",16" : "");
+    }
+  };
+  expect("joints", {n, hsize_t(kNumAngles)});
+  for (const char* key :
+       {"grasp_class", "view_azimuth_deg", "view_elevation_deg", "action", "frame"})
+    expect(key, {n});
+
+  d.images.resize(n * d.pixels_per_image());
+  d.joints.resize(n * kNumAngles);
+  d.grasp_class.resize(n);
+  d.action.resize(n);
+  d.frame.resize(n);
+  d.view_azimuth_deg.resize(n);
+  d.view_elevation_deg.resize(n);
+  h5::ReadArray(f, "images", H5T_NATIVE_UINT8, d.images.data(), name);
+  h5::ReadArray(f, "joints", H5T_NATIVE_FLOAT, d.joints.data(), name);
+  h5::ReadArray(f, "grasp_class", H5T_NATIVE_INT32, d.grasp_class.data(), name);
+  h5::ReadArray(f, "view_azimuth_deg", H5T_NATIVE_FLOAT, d.view_azimuth_deg.data(), name);
+  h5::ReadArray(f, "view_elevation_deg", H5T_NATIVE_FLOAT, d.view_elevation_deg.data(), name);
+  h5::ReadArray(f, "action", H5T_NATIVE_INT32, d.action.data(), name);
+  h5::ReadArray(f, "frame", H5T_NATIVE_INT32, d.frame.data(), name);
+
+  d.joint_names = h5::ReadStringArrayAttribute(f, "joint_names", name);
+  d.class_names = h5::ReadStringArrayAttribute(f, "class_names", name);
+  if (h5::HasAttribute(f, "generator_options"))
+    d.generator_options_json = h5::ReadStringAttribute(f, "generator_options", name);
+  if (h5::HasAttribute(f, "seed")) d.seed = h5::ReadU64Attribute(f, "seed", name);
+  if (h5::HasAttribute(f, "grasptune_version"))
+    d.version = h5::ReadStringAttribute(f, "grasptune_version", name);
+  d.Validate(name);
+  return d;
+}
+
+}  // namespace grasptune

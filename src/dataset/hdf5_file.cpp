@@ -1,0 +1,257 @@
+#include "dataset/hdf5_file.h"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <cstring>
+#include <atomic>
+#include <exception>
+#include <mutex>
+
+#include "util/error.h"
+
+namespace grasptune::h5 {
+namespace {
+
+Handle Check(hid_t id, Handle::Closer close, const std::string& what, const std::string& path) {
+  if (id < 0) Fail("HDF5 file '{}': cannot {}", path, what);
+  return Handle(id, close);
+}
+
+void CheckStatus(herr_t status, const std::string& what, const std::string& path) {
+  if (status < 0) Fail("HDF5 file '{}': cannot {}", path, what);
+}
+
+// Variable-length UTF-8 strings: h5py reads them as str, MATLAB as char.
+Handle VlenStringType(const std::string& path) {
+  Handle t = Check(H5Tcopy(H5T_C_S1), H5Tclose, "create string type", path);
+  CheckStatus(H5Tset_size(t.get(), H5T_VARIABLE), "create string type", path);
+  CheckStatus(H5Tset_cset(t.get(), H5T_CSET_UTF8), "create string type", path);
+  return t;
+}
+
+// Dataset creation properties shared by all datasets: no timestamps (so the
+// same data give the same bytes), no fill pass (every element is written).
+Handle CreationProperties(const std::vector<hsize_t>& chunk, int gzip_level,
+                          const std::string& path) {
+  Handle dcpl = Check(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "create properties", path);
+  CheckStatus(H5Pset_obj_track_times(dcpl.get(), false), "disable timestamps", path);
+  CheckStatus(H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_NEVER), "set fill time", path);
+  if (!chunk.empty()) {
+    CheckStatus(H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data()),
+                "set chunking", path);
+    if (gzip_level > 0) CheckStatus(H5Pset_deflate(dcpl.get(), gzip_level), "set gzip", path);
+  }
+  return dcpl;
+}
+
+}  // namespace
+
+void SilenceErrors() {
+  static std::once_flag once;
+  std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+}
+
+void WriteArray(hid_t file, const std::string& name, hid_t file_type, hid_t mem_type,
+                const std::vector<hsize_t>& dims, const void* data,
+                const std::vector<hsize_t>& chunk, int gzip_level, const std::string& path) {
+  Handle space = Check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
+                       H5Sclose, "create dataspace for '" + name + "'", path);
+  Handle dcpl = CreationProperties(chunk, gzip_level, path);
+  Handle ds = Check(H5Dcreate2(file, name.c_str(), file_type, space.get(), H5P_DEFAULT,
+                               dcpl.get(), H5P_DEFAULT),
+                    H5Dclose, "create dataset '" + name + "'", path);
+  CheckStatus(H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
+              "write dataset '" + name + "'", path);
+}
+
+void WriteImages(hid_t file, const std::string& name, const uint8_t* data, hsize_t n, hsize_t h,
+                 hsize_t w, hsize_t chunk_images, int gzip_level, const std::string& path) {
+  chunk_images = std::max<hsize_t>(1, std::min(chunk_images, n));
+  const std::vector<hsize_t> dims{n, h, w}, chunk{chunk_images, h, w};
+  Handle space = Check(H5Screate_simple(3, dims.data(), nullptr), H5Sclose,
+                       "create dataspace for '" + name + "'", path);
+  Handle dcpl = CreationProperties(chunk, gzip_level, path);
+  Handle ds = Check(H5Dcreate2(file, name.c_str(), H5T_STD_U8LE, space.get(), H5P_DEFAULT,
+                               dcpl.get(), H5P_DEFAULT),
+                    H5Dclose, "create dataset '" + name + "'", path);
+  const size_t image_bytes = size_t(h) * w, chunk_bytes = image_bytes * chunk_images;
+  const long num_chunks = static_cast<long>((n + chunk_images - 1) / chunk_images);
+  if (gzip_level <= 0) {
+    CheckStatus(H5Dwrite(ds.get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
+                "write dataset '" + name + "'", path);
+    return;
+  }
+  // Chunks are compressed in parallel in batches and written in index order;
+  // zlib output depends only on the input, so the file does not depend on the
+  // thread count.
+  const long batch = 64;
+  std::vector<std::vector<Bytef>> packed(batch);
+  std::vector<Bytef> padded_tail;
+  std::atomic<bool> failed{false};
+  for (long first = 0; first < num_chunks; first += batch) {
+    const long last = std::min(num_chunks, first + batch);
+#pragma omp parallel for schedule(dynamic)
+    for (long c = first; c < last; ++c) {
+      const size_t offset = size_t(c) * chunk_bytes;
+      const size_t have = std::min(chunk_bytes, size_t(n) * image_bytes - offset);
+      // The edge chunk is stored full size; its padding is never read back.
+      std::vector<Bytef> tail;
+      const Bytef* src = data + offset;
+      if (have < chunk_bytes) {
+        tail.assign(chunk_bytes, 0);
+        std::copy(data + offset, data + offset + have, tail.begin());
+        src = tail.data();
+      }
+      auto& out = packed[c - first];
+      uLongf len = compressBound(chunk_bytes);
+      out.resize(len);
+      if (compress2(out.data(), &len, src, chunk_bytes, gzip_level) != Z_OK) failed = true;
+      out.resize(len);
+    }
+    if (failed) Fail("HDF5 file '{}': cannot compress dataset '{}'", path, name);
+    for (long c = first; c < last; ++c) {
+      const hsize_t offset[3] = {hsize_t(c) * chunk_images, 0, 0};
+      const auto& buf = packed[c - first];
+      CheckStatus(H5Dwrite_chunk(ds.get(), H5P_DEFAULT, 0, offset, buf.size(), buf.data()),
+                  "write dataset '" + name + "'", path);
+    }
+  }
+}
+
+void WriteStringAttribute(hid_t obj, const std::string& name, const std::string& value,
+                          const std::string& path) {
+  Handle type = VlenStringType(path);
+  Handle space = Check(H5Screate(H5S_SCALAR), H5Sclose, "create attribute space", path);
+  Handle attr = Check(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT,
+                                 H5P_DEFAULT),
+                      H5Aclose, "create attribute '" + name + "'", path);
+  const char* p = value.c_str();
+  CheckStatus(H5Awrite(attr.get(), type.get(), &p), "write attribute '" + name + "'", path);
+}
+
+void WriteStringArrayAttribute(hid_t obj, const std::string& name,
+                               const std::vector<std::string>& values, const std::string& path) {
+  Handle type = VlenStringType(path);
+  const hsize_t n = values.size();
+  Handle space = Check(H5Screate_simple(1, &n, nullptr), H5Sclose, "create attribute space", path);
+  Handle attr = Check(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT,
+                                 H5P_DEFAULT),
+                      H5Aclose, "create attribute '" + name + "'", path);
+  std::vector<const char*> ptrs;
+  for (const auto& v : values) ptrs.push_back(v.c_str());
+  CheckStatus(H5Awrite(attr.get(), type.get(), ptrs.data()), "write attribute '" + name + "'",
+              path);
+}
+
+namespace {
+void WriteScalarAttribute(hid_t obj, const std::string& name, hid_t file_type, hid_t mem_type,
+                          const void* value, const std::string& path) {
+  Handle space = Check(H5Screate(H5S_SCALAR), H5Sclose, "create attribute space", path);
+  Handle attr = Check(H5Acreate2(obj, name.c_str(), file_type, space.get(), H5P_DEFAULT,
+                                 H5P_DEFAULT),
+                      H5Aclose, "create attribute '" + name + "'", path);
+  CheckStatus(H5Awrite(attr.get(), mem_type, value), "write attribute '" + name + "'", path);
+}
+}  // namespace
+
+void WriteU64Attribute(hid_t obj, const std::string& name, uint64_t value, const std::string& path) {
+  WriteScalarAttribute(obj, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, &value, path);
+}
+
+void WriteI32Attribute(hid_t obj, const std::string& name, int32_t value, const std::string& path) {
+  WriteScalarAttribute(obj, name, H5T_STD_I32LE, H5T_NATIVE_INT32, &value, path);
+}
+
+bool Exists(hid_t file, const std::string& name) {
+  return H5Lexists(file, name.c_str(), H5P_DEFAULT) > 0;
+}
+
+std::vector<hsize_t> Dims(hid_t file, const std::string& name, const std::string& path) {
+  if (!Exists(file, name)) Fail("data set file '{}' has no dataset '{}'", path, name);
+  Handle ds = Check(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose,
+                    "open dataset '" + name + "'", path);
+  Handle space = Check(H5Dget_space(ds.get()), H5Sclose, "read the shape of '" + name + "'", path);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 0) Fail("data set file '{}': cannot read the shape of '{}'", path, name);
+  std::vector<hsize_t> dims(rank);
+  H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  return dims;
+}
+
+void ReadArray(hid_t file, const std::string& name, hid_t mem_type, void* out,
+               const std::string& path) {
+  Handle ds = Check(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose,
+                    "open dataset '" + name + "'", path);
+  Handle type = Check(H5Dget_type(ds.get()), H5Tclose, "read the type of '" + name + "'", path);
+  const H5T_class_t cls = H5Tget_class(type.get()), want = H5Tget_class(mem_type);
+  if (cls != want)
+    Fail("data set file '{}': dataset '{}' has the wrong element type (expected {})", path, name,
+         want == H5T_FLOAT ? "float" : "integer");
+  CheckStatus(H5Dread(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out),
+              "read dataset '" + name + "' (damaged file?)", path);
+}
+
+bool HasAttribute(hid_t obj, const std::string& name) {
+  return H5Aexists(obj, name.c_str()) > 0;
+}
+
+namespace {
+Handle OpenAttribute(hid_t obj, const std::string& name, const std::string& path) {
+  if (!HasAttribute(obj, name)) Fail("data set file '{}' has no attribute '{}'", path, name);
+  return Check(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose,
+               "open attribute '" + name + "'", path);
+}
+
+// Reads string attribute elements whether stored variable- or fixed-length.
+std::vector<std::string> ReadStrings(hid_t attr, const std::string& name, const std::string& path) {
+  Handle ftype = Check(H5Aget_type(attr), H5Tclose, "read attribute type", path);
+  if (H5Tget_class(ftype.get()) != H5T_STRING)
+    Fail("data set file '{}': attribute '{}' is not a string", path, name);
+  Handle space = Check(H5Aget_space(attr), H5Sclose, "read attribute space", path);
+  const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+  if (n < 0) Fail("data set file '{}': cannot read attribute '{}'", path, name);
+  std::vector<std::string> out;
+  if (H5Tis_variable_str(ftype.get()) > 0) {
+    Handle mtype = VlenStringType(path);
+    std::vector<char*> ptrs(size_t(n), nullptr);
+    CheckStatus(H5Aread(attr, mtype.get(), ptrs.data()), "read attribute '" + name + "'", path);
+    for (char* p : ptrs) out.emplace_back(p ? p : "");
+    H5Dvlen_reclaim(mtype.get(), space.get(), H5P_DEFAULT, ptrs.data());
+  } else {
+    const size_t len = H5Tget_size(ftype.get());
+    std::vector<char> buf(len * size_t(n));
+    CheckStatus(H5Aread(attr, ftype.get(), buf.data()), "read attribute '" + name + "'", path);
+    for (hssize_t i = 0; i < n; ++i) {
+      const char* p = buf.data() + size_t(i) * len;
+      out.emplace_back(p, strnlen(p, len));
+    }
+  }
+  return out;
+}
+}  // namespace
+
+std::string ReadStringAttribute(hid_t obj, const std::string& name, const std::string& path) {
+  Handle attr = OpenAttribute(obj, name, path);
+  auto v = ReadStrings(attr.get(), name, path);
+  if (v.size() != 1) Fail("data set file '{}': attribute '{}' is not a single string", path, name);
+  return v[0];
+}
+
+std::vector<std::string> ReadStringArrayAttribute(hid_t obj, const std::string& name,
+                                                  const std::string& path) {
+  Handle attr = OpenAttribute(obj, name, path);
+  return ReadStrings(attr.get(), name, path);
+}
+
+uint64_t ReadU64Attribute(hid_t obj, const std::string& name, const std::string& path) {
+  Handle attr = OpenAttribute(obj, name, path);
+  Handle space = Check(H5Aget_space(attr.get()), H5Sclose, "read attribute space", path);
+  if (H5Sget_simple_extent_npoints(space.get()) != 1)
+    Fail("data set file '{}': attribute '{}' is not a single number", path, name);
+  uint64_t v = 0;
+  CheckStatus(H5Aread(attr.get(), H5T_NATIVE_UINT64, &v), "read attribute '" + name + "'", path);
+  return v;
+}
+
+}  // namespace grasptune::h5

@@ -1,0 +1,79 @@
+#pragma once
+// Thin RAII wrappers over the HDF5 C API, private to the data set reader and
+// writer. Every failure throws Error naming the file (and dataset), because the
+// HDF5 error stack is silenced: its own printout would not name our input.
+#include <hdf5.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace grasptune::h5 {
+
+// Owns one hid_t and closes it with the matching H5*close function.
+class Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Handle() = default;
+  Handle(hid_t id, Closer close) : id_(id), close_(close) {}
+  ~Handle() { Reset(); }
+  Handle(Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = H5I_INVALID_HID; }
+  Handle& operator=(Handle&& o) noexcept {
+    if (this != &o) {
+      Reset();
+      id_ = o.id_;
+      close_ = o.close_;
+      o.id_ = H5I_INVALID_HID;
+    }
+    return *this;
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  hid_t get() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+  void Reset() {
+    if (id_ >= 0 && close_) close_(id_);
+    id_ = H5I_INVALID_HID;
+  }
+
+ private:
+  hid_t id_ = H5I_INVALID_HID;
+  Closer close_ = nullptr;
+};
+
+// Turns HDF5's automatic stderr printing off once per process.
+void SilenceErrors();
+
+// ---- writing ----
+// Creates a dataset of `dims` with `mem_type` data; `chunk` (same rank) enables
+// chunking + deflate at `gzip_level` when non-empty. Timestamps are off so that
+// identical data give identical bytes.
+void WriteArray(hid_t file, const std::string& name, hid_t file_type, hid_t mem_type,
+                const std::vector<hsize_t>& dims, const void* data,
+                const std::vector<hsize_t>& chunk, int gzip_level, const std::string& path);
+// Writes chunk-compressed uint8 images [n, h, w] in chunks of `chunk_images`,
+// compressing the chunks on several threads (deflate is the slow part of
+// writing) and handing HDF5 the finished chunks.
+void WriteImages(hid_t file, const std::string& name, const uint8_t* data, hsize_t n, hsize_t h,
+                 hsize_t w, hsize_t chunk_images, int gzip_level, const std::string& path);
+void WriteStringAttribute(hid_t obj, const std::string& name, const std::string& value,
+                          const std::string& path);
+void WriteStringArrayAttribute(hid_t obj, const std::string& name,
+                               const std::vector<std::string>& values, const std::string& path);
+void WriteU64Attribute(hid_t obj, const std::string& name, uint64_t value, const std::string& path);
+void WriteI32Attribute(hid_t obj, const std::string& name, int32_t value, const std::string& path);
+
+// ---- reading ----
+bool Exists(hid_t file, const std::string& name);
+// Dimensions of dataset `name`; throws naming path and dataset if absent.
+std::vector<hsize_t> Dims(hid_t file, const std::string& name, const std::string& path);
+// Reads the whole dataset converted to `mem_type` into `out` (sized by caller).
+void ReadArray(hid_t file, const std::string& name, hid_t mem_type, void* out,
+               const std::string& path);
+bool HasAttribute(hid_t obj, const std::string& name);
+std::string ReadStringAttribute(hid_t obj, const std::string& name, const std::string& path);
+std::vector<std::string> ReadStringArrayAttribute(hid_t obj, const std::string& name,
+                                                  const std::string& path);
+uint64_t ReadU64Attribute(hid_t obj, const std::string& name, const std::string& path);
+
+}  // namespace grasptune::h5

@@ -1,0 +1,260 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "dataset/dataset.h"
+#include "util/atomic_file.h"
+#include "util/error.h"
+
+namespace grasptune {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path TempDir() {
+  fs::path dir = fs::temp_directory_path() / ("gt_dataset_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A small data set with every field filled with distinct, seeded values.
+Dataset MakeDataset(size_t n, int w, int h, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  Dataset d;
+  d.width = w;
+  d.height = h;
+  d.class_names = {"PG", "WH"};
+  for (const auto& name : AngleNames()) d.joint_names.emplace_back(name);
+  d.generator_options_json = R"({"classes":["PG","WH"],"seed":7})";
+  d.seed = 0xfedcba9876543210ull;
+  d.version = "0.1.0-test";
+  std::uniform_int_distribution<int> byte(0, 255);
+  std::normal_distribution<float> angle(20, 30);
+  for (size_t i = 0; i < n; ++i) {
+    for (int p = 0; p < w * h; ++p) d.images.push_back(uint8_t(byte(rng)));
+    for (int k = 0; k < kNumAngles; ++k) d.joints.push_back(angle(rng));
+    d.grasp_class.push_back(int32_t(i % 2));
+    d.action.push_back(int32_t(i / 7));
+    d.frame.push_back(int32_t(i % 7));
+    d.view_azimuth_deg.push_back(-80.0f + 20.0f * float(i % 9));
+    d.view_elevation_deg.push_back(float(i % 3) * 10.0f - 10.0f);
+  }
+  return d;
+}
+
+void ExpectEqual(const Dataset& a, const Dataset& b) {
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.height, b.height);
+  EXPECT_EQ(a.images, b.images);
+  EXPECT_EQ(a.joints, b.joints);
+  EXPECT_EQ(a.grasp_class, b.grasp_class);
+  EXPECT_EQ(a.action, b.action);
+  EXPECT_EQ(a.frame, b.frame);
+  EXPECT_EQ(a.view_azimuth_deg, b.view_azimuth_deg);
+  EXPECT_EQ(a.view_elevation_deg, b.view_elevation_deg);
+  EXPECT_EQ(a.class_names, b.class_names);
+  EXPECT_EQ(a.joint_names, b.joint_names);
+  EXPECT_EQ(a.generator_options_json, b.generator_options_json);
+  EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ(a.version, b.version);
+}
+
+bool HavePythonH5py() {
+  static const bool have =
+      fs::exists("/usr/bin/python3") &&
+      std::system("/usr/bin/python3 -c 'import h5py, numpy' 2>/dev/null") == 0;
+  return have;
+}
+
+// Runs a python snippet with h5py imported as h5py and numpy as np.
+int RunPython(const std::string& code) {
+  const std::string cmd = "/usr/bin/python3 -c \"import h5py, numpy as np; " + code + "\" 2>/dev/null";
+  return std::system(cmd.c_str());
+}
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(DatasetFile, RoundTripKeepsEveryField) {
+  // 150 frames: two full 64-image chunks plus a partial edge chunk.
+  Dataset d = MakeDataset(150, 9, 13, 3);
+  fs::path path = TempDir() / "round.h5";
+  WriteDataset(path, d);
+  ExpectEqual(d, ReadDataset(path));
+  fs::remove(path);
+}
+
+TEST(DatasetFile, LongLabelsUseChunkedStorageAndSurvive) {
+  Dataset d = MakeDataset(5000, 2, 3, 4);
+  fs::path path = TempDir() / "long.h5";
+  WriteDataset(path, d);
+  ExpectEqual(d, ReadDataset(path));
+  fs::remove(path);
+}
+
+TEST(DatasetFile, SameDataGiveIdenticalBytes) {
+  Dataset d = MakeDataset(70, 5, 4, 5);
+  fs::path a = TempDir() / "a.h5", b = TempDir() / "b.h5";
+  WriteDataset(a, d);
+  sleep(1);  // a timestamp in the file would now differ
+  WriteDataset(b, d);
+  EXPECT_EQ(ReadFile(a, "a"), ReadFile(b, "b"));
+  fs::remove(a);
+  fs::remove(b);
+}
+
+TEST(DatasetFile, AnglesAccessorMatchesJoints) {
+  Dataset d = MakeDataset(3, 2, 2, 6);
+  JointAngles a = d.angles(2);
+  for (int k = 0; k < kNumAngles; ++k) EXPECT_EQ(float(a[k]), d.joints[2 * kNumAngles + k]);
+}
+
+TEST(DatasetFile, H5pyReadsTheLayout) {
+  if (!HavePythonH5py()) GTEST_SKIP() << "/usr/bin/python3 with h5py not available";
+  Dataset d = MakeDataset(20, 6, 8, 7);
+  fs::path path = TempDir() / "py.h5";
+  WriteDataset(path, d);
+  std::string script =
+      "import h5py, numpy as np, sys, json\n"
+      "f = h5py.File(sys.argv[1], 'r')\n"
+      "assert f['images'].dtype == np.uint8 and f['images'].shape == (20, 8, 6)\n"
+      "assert f['joints'].dtype == np.float32 and f['joints'].shape == (20, 16)\n"
+      "for k in ('grasp_class', 'action', 'frame'):\n"
+      "    assert f[k].dtype == np.int32 and f[k].shape == (20,), k\n"
+      "for k in ('view_azimuth_deg', 'view_elevation_deg'):\n"
+      "    assert f[k].dtype == np.float32 and f[k].shape == (20,), k\n"
+      "assert list(f.attrs['class_names']) == ['PG', 'WH']\n"
+      "assert f.attrs['joint_names'][0] == 'thumb_cmc_flex' and len(f.attrs['joint_names']) == 16\n"
+      "assert json.loads(f.attrs['generator_options'])['seed'] == 7\n"
+      "assert int(f.attrs['seed']) == 0xfedcba9876543210\n"
+      "assert f.attrs['grasptune_version'] == '0.1.0-test'\n"
+      "assert int(f['frame'][8]) == 1 and int(f['grasp_class'][3]) == 1\n"
+      "assert float(f['view_azimuth_deg'][1]) == -60.0\n"
+      "assert int(f['images'][:].astype(np.int64).sum()) == int(sys.argv[2])\n";
+  fs::path py = TempDir() / "check.py";
+  std::ofstream(py) << script;
+  long pixel_sum = 0;
+  for (uint8_t v : d.images) pixel_sum += v;
+  std::string cmd =
+      "/usr/bin/python3 " + py.string() + " " + path.string() + " " + std::to_string(pixel_sum);
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+  fs::remove(path);
+  fs::remove(py);
+}
+
+TEST(DatasetFile, MissingFileIsNamed) {
+  std::string e = ErrorOf([] { ReadDataset("/nonexistent/x.h5"); });
+  EXPECT_NE(e.find("/nonexistent/x.h5"), std::string::npos) << e;
+  EXPECT_NE(e.find("does not exist"), std::string::npos) << e;
+}
+
+TEST(DatasetFile, NonHdf5FileIsRejected) {
+  fs::path path = TempDir() / "junk.h5";
+  std::ofstream(path) << "this is not an HDF5 file";
+  std::string e = ErrorOf([&] { ReadDataset(path); });
+  EXPECT_NE(e.find("not an HDF5 file"), std::string::npos) << e;
+  EXPECT_NE(e.find(path.string()), std::string::npos) << e;
+}
+
+TEST(DatasetFile, TruncatedFileIsRejected) {
+  Dataset d = MakeDataset(100, 16, 16, 8);
+  fs::path path = TempDir() / "trunc.h5";
+  WriteDataset(path, d);
+  fs::resize_file(path, fs::file_size(path) / 2);
+  std::string e = ErrorOf([&] { ReadDataset(path); });
+  EXPECT_NE(e.find(path.string()), std::string::npos) << e;
+  fs::remove(path);
+}
+
+TEST(DatasetFile, MissingDatasetIsNamed) {
+  if (!HavePythonH5py()) GTEST_SKIP() << "/usr/bin/python3 with h5py not available";
+  fs::path path = TempDir() / "partial.h5";
+  ASSERT_EQ(RunPython("f = h5py.File('" + path.string() + "', 'w'); "
+                         "f['images'] = np.zeros((2, 3, 4), np.uint8)"),
+            0)
+      << "needs /usr/bin/python3 with h5py";
+  std::string e = ErrorOf([&] { ReadDataset(path); });
+  EXPECT_NE(e.find("'joints'"), std::string::npos) << e;
+  EXPECT_NE(e.find(path.string()), std::string::npos) << e;
+  fs::remove(path);
+}
+
+TEST(DatasetFile, WrongShapeIsNamed) {
+  if (!HavePythonH5py()) GTEST_SKIP() << "/usr/bin/python3 with h5py not available";
+  fs::path path = TempDir() / "shape.h5";
+  ASSERT_EQ(RunPython("f = h5py.File('" + path.string() + "', 'w'); "
+                         "f['images'] = np.zeros((2, 3, 4), np.uint8); "
+                         "f['joints'] = np.zeros((2, 15), np.float32)"),
+            0);
+  std::string e = ErrorOf([&] { ReadDataset(path); });
+  EXPECT_NE(e.find("'joints' has shape [2,15]"), std::string::npos) << e;
+  fs::remove(path);
+}
+
+TEST(DatasetFile, NanJointsAreRejectedOnRead) {
+  if (!HavePythonH5py()) GTEST_SKIP() << "/usr/bin/python3 with h5py not available";
+  Dataset d = MakeDataset(4, 2, 2, 9);
+  fs::path path = TempDir() / "nan.h5";
+  WriteDataset(path, d);
+  ASSERT_EQ(RunPython("f = h5py.File('" + path.string() + "', 'r+'); "
+                         "f['joints'][1, 3] = np.nan"),
+            0);
+  std::string e = ErrorOf([&] { ReadDataset(path); });
+  EXPECT_NE(e.find("not finite"), std::string::npos) << e;
+  EXPECT_NE(e.find("frame 1"), std::string::npos) << e;
+  fs::remove(path);
+}
+
+TEST(DatasetFile, InconsistentDatasetIsNotWritten) {
+  Dataset d = MakeDataset(4, 2, 2, 10);
+  d.frame.pop_back();
+  fs::path path = TempDir() / "bad.h5";
+  std::string e = ErrorOf([&] { WriteDataset(path, d); });
+  EXPECT_NE(e.find("'frame'"), std::string::npos) << e;
+  EXPECT_FALSE(fs::exists(path));
+}
+
+TEST(DatasetFile, MissingDirectoryIsNamed) {
+  Dataset d = MakeDataset(4, 2, 2, 11);
+  std::string e = ErrorOf([&] { WriteDataset("/nonexistent_dir/out.h5", d); });
+  EXPECT_NE(e.find("/nonexistent_dir/out.h5"), std::string::npos) << e;
+  EXPECT_FALSE(fs::exists("/nonexistent_dir"));
+}
+
+TEST(DatasetFile, ReadOnlyDirectoryLeavesNoFile) {
+  Dataset d = MakeDataset(4, 2, 2, 11);
+  fs::path ro = TempDir() / "ro";
+  fs::create_directories(ro);
+  fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
+  if (::access(ro.c_str(), W_OK) == 0) {
+    fs::permissions(ro, fs::perms::owner_all);
+    GTEST_SKIP() << "running as root: permissions ignored";
+  }
+  std::string e = ErrorOf([&] { WriteDataset(ro / "out.h5", d); });
+  EXPECT_FALSE(e.empty());
+  EXPECT_TRUE(fs::is_empty(ro));
+  fs::permissions(ro, fs::perms::owner_all);
+}
+
+TEST(DatasetFile, WriteFailureMidwayLeavesNoTemporary) {
+  // The target is an existing directory: the rename cannot succeed.
+  Dataset d = MakeDataset(4, 2, 2, 12);
+  fs::path dir = TempDir() / "clash";
+  fs::create_directories(dir / "out.h5");
+  EXPECT_THROW(WriteDataset(dir / "out.h5", d), Error);
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_EQ(entry.path().filename(), "out.h5") << "left behind: " << entry.path();
+}
+
+}  // namespace
+}  // namespace grasptune
