@@ -3,9 +3,11 @@
 // hand, Lambertian plus ambient shading, light at the camera, black background,
 // supersampled anti-aliasing, 8-bit gray output.
 #include <Eigen/Geometry>
+#include <string>
 
 #include "hand/hand_model.h"
 #include "hand/mesh.h"
+#include "render/camera.h"
 #include "util/image.h"
 
 namespace grasptune {
@@ -25,22 +27,34 @@ struct RenderOptions {
   double distance_m = 0.55;
   int supersample = 3;      // samples per pixel per axis
   double ambient = 0.15;
+  // Skip faces turned away from the camera: right for closed meshes wound
+  // counter-clockwise seen from outside (the hand, the grasp objects).
+  bool cull_backfaces = true;
   bool IsValid(std::string* error) const;
 };
 
 // The camera for a view is fixed (the wrist does not move), set from the hand's
 // rest pose: it looks at a pivot between the wrist and the fingertips.
+// Render() is const and thread-safe (scratch buffers are per thread).
 class Renderer {
  public:
+  // Throws Error if the options are invalid.
   Renderer(const HandModel& hand, const RenderOptions& options);
+  // An explicit orbit frame, for meshes that are not a hand (tests, objects).
+  Renderer(const OrbitFrame& frame, const RenderOptions& options);
   const RenderOptions& options() const { return options_; }
+  const OrbitFrame& frame() const { return frame_; }
+  // The camera of a view in OUTPUT pixel units (supersample 1). Throws Error
+  // for an invalid view.
+  Camera CameraFor(const View& view) const;
   // Renders the mesh (and optionally a second mesh, e.g. the grasped object).
+  // Throws Error for an invalid view.
   GrayImage Render(const TriangleMesh& mesh, const View& view,
                    const TriangleMesh* extra = nullptr) const;
 
  private:
   RenderOptions options_;
-  Eigen::Vector3f pivot_, up_, palm_dir_, thumb_dir_;
+  OrbitFrame frame_;
 };
 
 }  // namespace grasptune
