@@ -36,12 +36,19 @@ class HandModel {
   // Skinned mesh (positions and normals) for the given angles.
   TriangleMesh Pose(const JointAngles& angles) const;
   void PoseInto(const JointAngles& angles, TriangleMesh& out) const;  // reuses buffers
+  // Skinned positions of only the listed vertices (3 x ids.size()); the fast
+  // path for contact searches that touch one digit at a time.
+  void PoseVertices(const JointAngles& angles, const std::vector<int>& ids,
+                    Eigen::Matrix3Xf& out) const;
 
   // Vertices that belong mostly to a digit's last segment (the pad/tip region),
   // used for contact tests and fingertip positions.
   const std::vector<int>& DigitTipVertices(Digit d) const { return tip_vertices_[int(d)]; }
   // Vertices skinned mostly to any segment of the digit (for collision).
   const std::vector<int>& DigitVertices(Digit d) const { return digit_vertices_[int(d)]; }
+  // One vertex at the centre of the digit's pad (palmar side of the last
+  // segment); grip aperture is measured between the thumb and index pads.
+  int PadVertex(Digit d) const { return pad_vertex_[int(d)]; }
   // Palm centre, palm normal (unit, pointing out of the palm) and finger
   // direction (wrist to middle knuckle, unit), in the rest pose.
   Eigen::Vector3f palm_center() const { return palm_center_; }
@@ -58,8 +65,19 @@ class HandModel {
   Eigen::Matrix<float, 4, Eigen::Dynamic> skin_weights_;
   std::vector<int> tip_vertices_[kNumDigits], digit_vertices_[kNumDigits];
   Eigen::Vector3f palm_center_, palm_normal_, finger_axis_;
-  // Joint index used by each glove angle's rotation (filled at load).
-  std::vector<int> angle_joint_;
+  // How the glove angles drive one joint: R = Ry(abd_sign * a[abd]) *
+  // Rx(-flex_scale * a[flex]) * Rz(roll_per_abd * a[abd]); -1 = unused.
+  struct JointDrive {
+    int flex = -1, abd = -1;
+    double flex_scale = 1, abd_sign = 1, roll_per_abd = 0;
+  };
+  std::vector<JointDrive> drive_;
+  std::vector<int> fk_order_;  // parents before children
+  int pad_vertex_[kNumDigits] = {0, 0, 0, 0, 0};
+  // Skinning matrices G_j * inverse_bind_j, one per joint (4x4 so that the
+  // per-vertex blend is whole SIMD registers).
+  void SkinMatrices(const JointAngles& angles, std::vector<Eigen::Matrix4f>& out) const;
+  void FinishLoad();  // derived data: hierarchy, drives, regions, palm frame
 };
 
 }  // namespace grasptune
