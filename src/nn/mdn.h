@@ -2,6 +2,12 @@
 // Mixture Density Network (Bishop 1994): a two-layer tanh MLP whose outputs
 // parametrise K spherical Gaussian kernels over Ndof targets. Mixing
 // coefficients by softmax, widths by exp (with a floor), means linear.
+//
+// Parameter layout: W1 (H x in, column-major), b1 (H), W2 (M x H,
+// column-major), b2 (M) with M = K (2 + Ndof). Output row j < K is the mixing
+// logit of kernel j; row K + j is a_j with width sigma_j = sigma_floor +
+// exp(a_j); rows 2K + j Ndof + d are the mean of kernel j in dof d. Means and
+// widths live in standardised target space, where the kernels are spherical.
 #include <Eigen/Core>
 #include <random>
 
@@ -13,7 +19,9 @@ namespace grasptune {
 
 struct Mixture {
   Eigen::MatrixXd priors;               // N x K, rows sum to 1
-  Eigen::MatrixXd sigmas;               // N x K, raw target units
+  // N x K widths in standardised target units (the kernels are spherical
+  // there); the raw standard deviation in dof d is sigma * target scale[d].
+  Eigen::MatrixXd sigmas;
   std::vector<Eigen::MatrixXd> means;   // K matrices N x Ndof, raw target units
 };
 
@@ -28,8 +36,9 @@ class Mdn {
   int num_parameters() const;
   Eigen::VectorXd& parameters() { return w_; }
   const Eigen::VectorXd& parameters() const { return w_; }
-  // Random first layer; output biases from a Gaussian mixture fitted to the
-  // (standardised) targets, as Netlab does.
+  // Random first layer; small output weights; output biases from a spherical
+  // Gaussian mixture (k-means++ then 10 EM steps) fitted to the standardised
+  // targets, as Netlab does: logits = log priors, widths and means = the GMM's.
   void Init(const Eigen::MatrixXd& standardized_targets, std::mt19937_64& rng);
   // Raw inputs (N x inputs) -> the mean of the most probable kernel (N x outputs).
   Eigen::MatrixXd PredictMostProbable(const Eigen::MatrixXd& x) const;

@@ -1,6 +1,10 @@
 #pragma once
 // Multilayer perceptron: tanh hidden layers, linear outputs, sum-of-squares
 // loss. Inputs and targets are standardised inside the model.
+//
+// Parameter layout (one flat vector): for each layer l = 0..L-1 with sizes
+// s_l -> s_{l+1}: W_l (s_{l+1} x s_l, column-major), then b_l (s_{l+1}).
+// Evaluation treats samples as columns: a_{l+1} = W_l z_l + b_l over the batch.
 #include <Eigen/Core>
 #include <random>
 #include <vector>
@@ -19,7 +23,9 @@ class Mlp {
   int num_parameters() const;
   Eigen::VectorXd& parameters() { return w_; }
   const Eigen::VectorXd& parameters() const { return w_; }
-  void InitRandom(std::mt19937_64& rng);  // Nguyen-Widrow-like scaled uniform
+  // Scaled uniform: W ~ U(-sqrt(3/fan_in), +sqrt(3/fan_in)), hidden biases
+  // U(-1, 1), output biases 0.
+  void InitRandom(std::mt19937_64& rng);
   // Raw inputs (N x in) -> raw outputs (N x out), standardisation applied.
   Eigen::MatrixXd Predict(const Eigen::MatrixXd& x) const;
   Standardizer& input_standardizer() { return in_; }

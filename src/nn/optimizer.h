@@ -55,6 +55,7 @@ struct TrainingSummary {
   int best_iteration = 0;
   double seconds = 0;
   unsigned long long seed = 0;
+  int restarts = 1, best_restart = 0;  // TrainMlp/TrainMdn: which restart was kept
   std::vector<IterationRecord> history;
   std::string BriefReport() const;
 };

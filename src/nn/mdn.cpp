@@ -1,0 +1,138 @@
+#include "nn/mdn.h"
+
+#include <cmath>
+
+#include "nn/gmm.h"
+#include "nn/mdn_core.h"
+#include "nn/mlp_core.h"
+#include "nn/random.h"
+#include "util/error.h"
+
+namespace grasptune {
+namespace {
+
+constexpr int kGmmIterations = 10;
+// Output weights start small so that, at first, every input sees about the
+// mixture fitted to the targets (the biases) and training refines it.
+constexpr double kOutputWeightScale = 0.1;
+
+}  // namespace
+
+Mdn::Mdn(int inputs, int hidden, int kernels, int outputs)
+    : inputs_(inputs), hidden_(hidden), kernels_(kernels), outputs_(outputs) {
+  if (inputs < 1 || hidden < 1 || kernels < 1 || outputs < 1)
+    Fail("MDN sizes must be positive (inputs {}, hidden {}, kernels {}, outputs {})", inputs, hidden,
+         kernels, outputs);
+  w_ = Eigen::VectorXd::Zero(num_parameters());
+}
+
+int Mdn::num_parameters() const {
+  return MlpParameterCount({inputs_, hidden_, kernels_ * (2 + outputs_)});
+}
+
+void Mdn::Init(const Eigen::MatrixXd& standardized_targets, std::mt19937_64& rng) {
+  if (standardized_targets.cols() != outputs_)
+    Fail("MDN init: targets have {} columns, the network has {} outputs", standardized_targets.cols(), outputs_);
+  const int m = kernels_ * (2 + outputs_);
+  w_.resize(num_parameters());
+  MlpInitWeights({inputs_, hidden_, m}, w_.data(), rng);
+  double* w2 = w_.data() + hidden_ * (inputs_ + 1);
+  for (int i = 0; i < m * hidden_; ++i) w2[i] *= kOutputWeightScale;
+  double* b2 = w2 + m * hidden_;
+  SphericalGmm g = FitSphericalGmm(standardized_targets, kernels_, kGmmIterations, rng);
+  for (int j = 0; j < kernels_; ++j) {
+    b2[j] = std::log(g.priors[j]);
+    const double width = std::sqrt(g.variances[j]);
+    // Invert sigma = floor + exp(a); a kernel narrower than twice the floor
+    // starts at twice the floor.
+    b2[kernels_ + j] = std::log(std::max(width - sigma_floor_, sigma_floor_));
+    for (int d = 0; d < outputs_; ++d) b2[2 * kernels_ + j * outputs_ + d] = g.centres(j, d);
+  }
+}
+
+namespace {
+
+Eigen::MatrixXd Activations(const Mdn& mdn, const Eigen::MatrixXd& x) {
+  if (mdn.kernels() == 0) Fail("MDN: predicting with an empty (untrained) network");
+  if (x.cols() != mdn.inputs())
+    Fail("MDN: inputs have {} columns, the network expects {}", x.cols(), mdn.inputs());
+  if (mdn.input_standardizer().mean.size() != mdn.inputs() ||
+      mdn.target_standardizer().mean.size() != mdn.outputs())
+    Fail("MDN: standardizers are not fitted (train or load the network first)");
+  MlpActivations act;
+  Eigen::MatrixXd z = mdn.input_standardizer().Apply(x).transpose();
+  MlpForward({mdn.inputs(), mdn.hidden(), mdn.kernels() * (2 + mdn.outputs())},
+             mdn.parameters().data(), z, &act);
+  return std::move(act.output);
+}
+
+MdnShape ShapeOf(const Mdn& m) { return {m.kernels(), m.outputs(), m.sigma_floor()}; }
+
+}  // namespace
+
+Mixture Mdn::PredictMixture(const Eigen::MatrixXd& x) const {
+  Eigen::MatrixXd y = Activations(*this, x);
+  Mixture mix;
+  mix.priors = MdnPriors(ShapeOf(*this), y).transpose();
+  mix.sigmas = MdnSigmas(ShapeOf(*this), y).transpose();
+  for (int j = 0; j < kernels_; ++j)
+    mix.means.push_back(out_.Invert(y.middleRows(2 * kernels_ + j * outputs_, outputs_).transpose()));
+  return mix;
+}
+
+Eigen::MatrixXd Mdn::PredictMostProbable(const Eigen::MatrixXd& x) const {
+  Eigen::MatrixXd y = Activations(*this, x);
+  Eigen::MatrixXd z(x.rows(), outputs_);
+  for (Eigen::Index n = 0; n < y.cols(); ++n) {
+    Eigen::Index best;
+    y.col(n).head(kernels_).maxCoeff(&best);  // the largest logit is the largest prior
+    z.row(n) = y.col(n).segment(2 * kernels_ + best * outputs_, outputs_).transpose();
+  }
+  return out_.Invert(z);
+}
+
+double Mdn::MeanNegLogLikelihood(const Eigen::MatrixXd& x, const Eigen::MatrixXd& t) const {
+  if (x.rows() != t.rows()) Fail("MDN likelihood: {} input rows but {} target rows", x.rows(), t.rows());
+  if (x.rows() == 0) Fail("MDN likelihood: no samples");
+  if (t.cols() != outputs_) Fail("MDN likelihood: targets have {} columns, the network has {} outputs", t.cols(), outputs_);
+  Eigen::MatrixXd y = Activations(*this, x);
+  return MdnOutputLoss(ShapeOf(*this), y, out_.Apply(t).transpose(), nullptr) / double(x.rows());
+}
+
+void Mdn::Save(ArchiveWriter& out) const {
+  ArchiveWriter c("mdn");
+  c.I64("inputs", inputs_);
+  c.I64("hidden", hidden_);
+  c.I64("kernels", kernels_);
+  c.I64("outputs", outputs_);
+  c.F64("sigma_floor", sigma_floor_);
+  c.VectorD("weights", w_);
+  in_.Save(c, "input");
+  out_.Save(c, "target");
+  out.Child("mdn", c);
+}
+
+Mdn Mdn::Load(ArchiveReader& in) {
+  ArchiveReader c = in.Child("mdn", "mdn");
+  int64_t sizes[4];
+  const char* names[4] = {"inputs", "hidden", "kernels", "outputs"};
+  for (int i = 0; i < 4; ++i) {
+    sizes[i] = c.I64(names[i]);
+    if (sizes[i] < 1 || sizes[i] > 1000000) Fail("model file '{}': invalid MDN {} ({})", c.source(), names[i], sizes[i]);
+  }
+  Mdn m(static_cast<int>(sizes[0]), static_cast<int>(sizes[1]), static_cast<int>(sizes[2]),
+        static_cast<int>(sizes[3]));
+  m.sigma_floor_ = c.F64("sigma_floor");
+  if (!(m.sigma_floor_ >= 0 && m.sigma_floor_ < 1e6)) Fail("model file '{}': invalid MDN sigma floor", c.source());
+  m.w_ = c.VectorD("weights");
+  if (m.w_.size() != m.num_parameters())
+    Fail("model file '{}': MDN has {} weights, its sizes need {}", c.source(), m.w_.size(), m.num_parameters());
+  if (!m.w_.allFinite()) Fail("model file '{}': MDN weights are not finite", c.source());
+  m.in_.Load(c, "input");
+  m.out_.Load(c, "target");
+  if (m.in_.mean.size() != m.inputs_ || m.out_.mean.size() != m.outputs_)
+    Fail("model file '{}': MDN standardizers do not match its sizes", c.source());
+  return m;
+}
+
+}  // namespace grasptune

@@ -1,0 +1,82 @@
+#include "nn/mlp_core.h"
+
+#include <cmath>
+
+#include "nn/random.h"
+
+namespace grasptune {
+
+using ConstMap = Eigen::Map<const Eigen::MatrixXd>;
+using Map = Eigen::Map<Eigen::MatrixXd>;
+
+int MlpParameterCount(const std::vector<int>& sizes) {
+  int n = 0;
+  for (size_t l = 0; l + 1 < sizes.size(); ++l) n += sizes[l + 1] * (sizes[l] + 1);
+  return n;
+}
+
+void MlpForward(const std::vector<int>& sizes, const double* w, const Eigen::Ref<const Eigen::MatrixXd>& x,
+                MlpActivations* act) {
+  const int layers = int(sizes.size()) - 1;
+  act->hidden.resize(layers - 1);
+  for (int l = 0; l < layers; ++l) {
+    const int in = sizes[l], out = sizes[l + 1];
+    ConstMap W(w, out, in);
+    Eigen::Map<const Eigen::VectorXd> b(w + out * in, out);
+    w += out * (in + 1);
+    Eigen::MatrixXd& a = l + 1 < layers ? act->hidden[l] : act->output;
+    if (l == 0) {
+      a.noalias() = W * x;
+    } else {
+      a.noalias() = W * act->hidden[l - 1];
+    }
+    a.colwise() += b;
+    if (l + 1 < layers) a = a.array().tanh();
+  }
+}
+
+void MlpBackward(const std::vector<int>& sizes, const double* w, const Eigen::Ref<const Eigen::MatrixXd>& x,
+                 const MlpActivations& act, Eigen::MatrixXd& d_output, Eigen::VectorXd* grad) {
+  const int layers = int(sizes.size()) - 1;
+  grad->resize(MlpParameterCount(sizes));
+  std::vector<int> offset(layers);
+  for (int l = 0, off = 0; l < layers; ++l) {
+    offset[l] = off;
+    off += sizes[l + 1] * (sizes[l] + 1);
+  }
+  // Thread-local scratch: repeated evaluations reuse the same memory instead
+  // of growing and trimming the heap on every call.
+  thread_local Eigen::MatrixXd delta, below;
+  delta.swap(d_output);
+  for (int l = layers - 1; l >= 0; --l) {
+    const int in = sizes[l], out = sizes[l + 1];
+    Map gW(grad->data() + offset[l], out, in);
+    Eigen::Map<Eigen::VectorXd> gb(grad->data() + offset[l] + out * in, out);
+    if (l == 0) {
+      gW.noalias() = delta * x.transpose();
+    } else {
+      gW.noalias() = delta * act.hidden[l - 1].transpose();
+    }
+    gb = delta.rowwise().sum();
+    if (l > 0) {
+      ConstMap W(w + offset[l], out, in);
+      below.noalias() = W.transpose() * delta;
+      // tanh' = 1 - tanh^2
+      delta = below.array() * (1.0 - act.hidden[l - 1].array().square());
+    }
+  }
+}
+
+void MlpInitWeights(const std::vector<int>& sizes, double* w, std::mt19937_64& rng) {
+  for (size_t l = 0; l + 1 < sizes.size(); ++l) {
+    const int in = sizes[l], out = sizes[l + 1];
+    const double a = std::sqrt(3.0 / in);
+    for (int i = 0; i < out * in; ++i) *w++ = Uniform(rng, -a, a);
+    // Hidden biases spread the tanh knees over the input range; output
+    // biases start at the target mean (zero after standardisation).
+    const bool hidden = l + 2 < sizes.size();
+    for (int i = 0; i < out; ++i) *w++ = hidden ? Uniform(rng, -1.0, 1.0) : 0.0;
+  }
+}
+
+}  // namespace grasptune

@@ -1,0 +1,29 @@
+#pragma once
+// The arithmetic shared by Mlp and Mdn: a tanh MLP evaluated over a whole
+// batch at once, samples as columns (features x N), so that every layer is one
+// dense matrix product. Parameter layout: see Mlp in nn/mlp.h.
+#include <Eigen/Core>
+#include <random>
+#include <vector>
+
+namespace grasptune {
+
+int MlpParameterCount(const std::vector<int>& sizes);
+
+struct MlpActivations {
+  std::vector<Eigen::MatrixXd> hidden;  // tanh outputs of each hidden layer, size_l x N
+  Eigen::MatrixXd output;               // linear outputs, out x N
+};
+
+// x: in x N (standardised). Fills act.
+void MlpForward(const std::vector<int>& sizes, const double* w, const Eigen::Ref<const Eigen::MatrixXd>& x,
+                MlpActivations* act);
+// Back-propagates dE/d(output) (out x N, overwritten) to the parameter
+// gradient (resized and overwritten).
+void MlpBackward(const std::vector<int>& sizes, const double* w, const Eigen::Ref<const Eigen::MatrixXd>& x,
+                 const MlpActivations& act, Eigen::MatrixXd& d_output, Eigen::VectorXd* grad);
+// Scaled-uniform initial weights for tanh units: each unit's summed input has
+// about unit variance for standardised inputs.
+void MlpInitWeights(const std::vector<int>& sizes, double* w, std::mt19937_64& rng);
+
+}  // namespace grasptune

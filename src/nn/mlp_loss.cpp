@@ -1,0 +1,58 @@
+#include <cmath>
+
+#include "nn/batching.h"
+#include "nn/mlp.h"
+#include "nn/mlp_core.h"
+#include "nn/single_thread.h"
+#include "util/error.h"
+
+namespace grasptune {
+namespace {
+
+double SumOfSquares(const std::vector<int>& sizes, const Eigen::VectorXd& w, const Eigen::MatrixXd& x,
+                    const Eigen::MatrixXd& t, Eigen::VectorXd* g) {
+  GT_CHECK(w.size() == MlpParameterCount(sizes));
+  SingleThreadedEigen single_threaded;
+  thread_local MlpActivations act;
+  thread_local Eigen::MatrixXd residual;
+  MlpForward(sizes, w.data(), x, &act);
+  residual = act.output - t;
+  const double loss = 0.5 * residual.squaredNorm();
+  if (g) MlpBackward(sizes, w.data(), x, act, residual, g);
+  return loss;
+}
+
+}  // namespace
+
+MlpLoss::MlpLoss(const Mlp& model, Eigen::MatrixXd x, Eigen::MatrixXd t) : model_(model) {
+  const auto& s = model.layer_sizes();
+  if (s.empty()) Fail("MLP loss: the network has no layers");
+  if (x.rows() != t.rows()) Fail("MLP loss: {} input rows but {} target rows", x.rows(), t.rows());
+  if (x.cols() != s.front()) Fail("MLP loss: inputs have {} columns, the network expects {}", x.cols(), s.front());
+  if (t.cols() != s.back()) Fail("MLP loss: targets have {} columns, the network expects {}", t.cols(), s.back());
+  // Stored transposed: samples as columns, the layout of the batch products.
+  x_ = x.transpose();
+  t_ = t.transpose();
+}
+
+int MlpLoss::num_parameters() const { return model_.num_parameters(); }
+
+double MlpLoss::Evaluate(const Eigen::VectorXd& w) const {
+  return SumOfSquares(model_.layer_sizes(), w, x_, t_, nullptr);
+}
+
+double MlpLoss::EvaluateWithGradient(const Eigen::VectorXd& w, Eigen::VectorXd* g) const {
+  return SumOfSquares(model_.layer_sizes(), w, x_, t_, g);
+}
+
+int MlpLoss::num_batches(int batch_size) const { return NumBatches(int(x_.cols()), batch_size); }
+
+double MlpLoss::EvaluateBatchWithGradient(const Eigen::VectorXd& w, int batch, int batch_size,
+                                          Eigen::VectorXd* g) const {
+  return SumOfSquares(model_.layer_sizes(), w, GatherBatch(x_, order_, batch, batch_size),
+                      GatherBatch(t_, order_, batch, batch_size), g);
+}
+
+void MlpLoss::Shuffle(unsigned long long seed) const { ShuffleOrder(order_, int(x_.cols()), seed); }
+
+}  // namespace grasptune
