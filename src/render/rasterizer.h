@@ -13,12 +13,15 @@ namespace grasptune {
 
 // One value per sample. inv_depth = 1 / depth (0: background), so a larger
 // value is nearer; 1/depth is affine in screen space, which makes the depth
-// test exact for planar triangles.
+// test exact for planar triangles. shade is 0 on the background.
 struct SampleBuffer {
   int width = 0, height = 0;
-  std::vector<float> inv_depth;
-  std::vector<float> shade;  // valid only where inv_depth > 0
-  void Reset(int w, int h);  // keeps capacity
+  std::vector<float> inv_depth, shade;
+  // Bounding rectangle of the samples written since the last Reset (empty if
+  // x0 > x1): clearing and resolving only touch this, since the hand covers a
+  // fraction of the frame.
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+  void Reset(int w, int h);  // all background; keeps capacity
 };
 
 struct RasterOptions {
