@@ -1,6 +1,10 @@
 #pragma once
 // Principal component analysis of images: centred, D components. Uses the
-// Gram matrix when N < P, else the P x P covariance (or a randomized SVD).
+// N x N Gram matrix when N <= P, else the P x P covariance (float products,
+// double eigen-decomposition); for more than 1,000 rows of that matrix the top
+// D eigenpairs come from randomized block subspace iteration refined to a
+// residual of 1e-9 (features/top_eigen.h). Fit throws Error on empty or
+// non-finite images and on D > min(N, P).
 #include "features/feature_extractor.h"
 
 namespace grasptune {
@@ -12,6 +16,7 @@ class Pca : public FeatureExtractor {
   int input_dim() const override { return static_cast<int>(mean_.size()); }
   int output_dim() const override { return components_; }
   void Fit(const Eigen::Ref<const RowMatrixXf>& images, std::mt19937_64& rng) override;
+  using FeatureExtractor::Transform;  // keep the allocating overload visible
   void Transform(const Eigen::Ref<const RowMatrixXf>& images,
                  Eigen::Ref<RowMatrixXf> features) const override;
   RowMatrixXf Reconstruct(const Eigen::Ref<const RowMatrixXf>& features) const;  // N x P
@@ -27,6 +32,7 @@ class Pca : public FeatureExtractor {
   Eigen::VectorXf mean_;
   RowMatrixXf basis_;
   Eigen::VectorXd evr_;
+  Eigen::VectorXf projected_mean_;  // basis * mean, so Transform is one GEMM
 };
 
 }  // namespace grasptune

@@ -1,0 +1,17 @@
+#pragma once
+// Input checks shared by the feature extractors.
+#include <string>
+
+#include "features/feature_extractor.h"
+
+namespace grasptune {
+
+// Throws Error naming `what` for empty or non-finite images.
+void CheckImages(const std::string& what, const Eigen::Ref<const RowMatrixXf>& images);
+// Throws Error unless images have `pixels` columns and out is rows x dim.
+void CheckTransformShapes(const std::string& what, const Eigen::Ref<const RowMatrixXf>& images,
+                          const Eigen::Ref<RowMatrixXf>& out, int pixels, int dim);
+// Column means in double (a float running sum over 3,000 images loses digits).
+Eigen::VectorXf ColumnMeans(const Eigen::Ref<const RowMatrixXf>& images);
+
+}  // namespace grasptune

@@ -1,0 +1,53 @@
+#include "features/top_eigen.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+
+#include "nn/random.h"
+#include "util/error.h"
+
+namespace grasptune {
+namespace {
+
+Eigen::MatrixXd Orthonormalize(const Eigen::MatrixXd& a) {
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
+  return qr.householderQ() * Eigen::MatrixXd::Identity(a.rows(), a.cols());
+}
+
+}  // namespace
+
+TopEigen TopEigenpairs(const Eigen::MatrixXd& s, int count, std::mt19937_64& rng,
+                       const TopEigenOptions& options) {
+  const int m = int(s.rows());
+  GT_CHECK(s.cols() == m && count >= 1 && count <= m);
+  TopEigen out;
+  if (m <= options.full_decomposition_limit) {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(s);
+    if (es.info() != Eigen::Success) Fail("eigen-decomposition did not converge ({}x{} matrix)", m, m);
+    out.values = es.eigenvalues().tail(count).reverse();
+    out.vectors = es.eigenvectors().rightCols(count).rowwise().reverse();
+    return out;
+  }
+  const int b = std::min(m, count + options.oversampling);
+  Eigen::MatrixXd q(m, b);
+  for (Eigen::Index i = 0; i < q.size(); ++i) q.data()[i] = Normal(rng);
+  q = Orthonormalize(s * q);
+  Eigen::MatrixXd z(m, b);
+  for (int it = 1; it <= options.max_iterations; ++it) {
+    z.noalias() = s * q;
+    Eigen::MatrixXd small = q.transpose() * z;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (small + small.transpose()));
+    Eigen::MatrixXd v = es.eigenvectors().rightCols(count).rowwise().reverse();
+    Eigen::VectorXd theta = es.eigenvalues().tail(count).reverse();
+    out.vectors = q * v;
+    out.values = theta;
+    out.iterations = it;
+    Eigen::MatrixXd residual = z * v - out.vectors * theta.asDiagonal();
+    const double worst = residual.colwise().norm().maxCoeff();
+    if (worst <= options.tolerance * std::max(theta[0], 1e-300)) break;
+    q = Orthonormalize(z);
+  }
+  return out;
+}
+
+}  // namespace grasptune

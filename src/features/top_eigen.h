@@ -1,0 +1,27 @@
+#pragma once
+// The largest eigenpairs of a symmetric positive semi-definite matrix: a full
+// decomposition for small matrices, block subspace iteration with
+// Rayleigh-Ritz (a randomized range finder refined to convergence) for large
+// ones, where a full decomposition costs O(m^3) for the few pairs PCA needs.
+#include <Eigen/Core>
+#include <random>
+
+namespace grasptune {
+
+struct TopEigen {
+  Eigen::VectorXd values;   // count, descending
+  Eigen::MatrixXd vectors;  // m x count, orthonormal columns
+  int iterations = 0;       // subspace iterations (0: full decomposition)
+};
+
+struct TopEigenOptions {
+  int full_decomposition_limit = 1000;  // m up to this: exact dense solver
+  int oversampling = 10;
+  int max_iterations = 300;
+  double tolerance = 1e-9;  // residual ||S v - l v|| relative to the largest l
+};
+
+TopEigen TopEigenpairs(const Eigen::MatrixXd& s, int count, std::mt19937_64& rng,
+                       const TopEigenOptions& options = {});
+
+}  // namespace grasptune

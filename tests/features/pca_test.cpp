@@ -1,0 +1,125 @@
+#include "features/pca.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include "features/top_eigen.h"
+#include "synthetic_images.h"
+#include "util/error.h"
+
+namespace grasptune {
+namespace {
+
+// Reference PCA: the SVD of the centred data in double.
+Eigen::MatrixXd ReferenceBasis(const RowMatrixXf& x, int d, Eigen::VectorXd* evr) {
+  Eigen::MatrixXd xd = x.cast<double>();
+  xd.rowwise() -= xd.colwise().mean();
+  Eigen::BDCSVD<Eigen::MatrixXd> svd(xd, Eigen::ComputeThinV);
+  Eigen::VectorXd s2 = svd.singularValues().array().square();
+  *evr = s2.head(d) / s2.sum();
+  return svd.matrixV().leftCols(d).transpose();
+}
+
+void ExpectMatchesReference(const RowMatrixXf& x, int d) {
+  Pca pca(d);
+  std::mt19937_64 rng(1);
+  pca.Fit(x, rng);
+  Eigen::VectorXd evr;
+  Eigen::MatrixXd ref = ReferenceBasis(x, d, &evr);
+  Eigen::MatrixXd basis = pca.basis().cast<double>();
+  // Orthonormal rows, the same directions (up to sign), the same ratios.
+  EXPECT_LT((basis * basis.transpose() - Eigen::MatrixXd::Identity(d, d)).lpNorm<Eigen::Infinity>(), 1e-5);
+  for (int k = 0; k < d; ++k) EXPECT_GT(std::abs(basis.row(k).dot(ref.row(k))), 1 - 1e-4) << "component " << k;
+  EXPECT_LT((pca.explained_variance_ratio() - evr).lpNorm<Eigen::Infinity>(), 1e-5);
+}
+
+TEST(Pca, MatchesSvdWithFewImages) {  // N < P: Gram matrix path
+  ExpectMatchesReference(testing::LowRankImages(60, 300, 6, 0.05, 1), 5);
+}
+
+TEST(Pca, MatchesSvdWithManyImages) {  // N > P: covariance path
+  ExpectMatchesReference(testing::LowRankImages(500, 40, 6, 0.05, 2), 5);
+}
+
+TEST(Pca, TransformAndReconstructAreConsistent) {
+  RowMatrixXf x = testing::LowRankImages(80, 200, 4, 0.0, 3);
+  Pca pca(4);
+  std::mt19937_64 rng(1);
+  pca.Fit(x, rng);
+  RowMatrixXf f = pca.Transform(x);
+  // Rank-4 data with 4 components is reconstructed exactly.
+  EXPECT_LT((pca.Reconstruct(f) - x).cwiseAbs().maxCoeff(), 1e-4);
+  // Features are centred projections.
+  Eigen::MatrixXd expected = (x.cast<double>().rowwise() - pca.mean().transpose().cast<double>()) *
+                             pca.basis().cast<double>().transpose();
+  EXPECT_LT((f.cast<double>() - expected).cwiseAbs().maxCoeff(), 1e-4);
+}
+
+TEST(Pca, SubspaceIterationMatchesTheFullSolver) {
+  std::mt19937_64 rng(5);
+  const int m = 300, d = 8;
+  Eigen::MatrixXd a(m, m);
+  for (Eigen::Index i = 0; i < a.size(); ++i) a.data()[i] = Normal(rng);
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
+  Eigen::MatrixXd q = qr.householderQ();
+  Eigen::VectorXd lambda(m);
+  for (int i = 0; i < m; ++i) lambda[i] = std::pow(0.9, i);
+  Eigen::MatrixXd s = q * lambda.asDiagonal() * q.transpose();
+  TopEigenOptions o;
+  o.full_decomposition_limit = 10;  // force the iterative path
+  TopEigen it = TopEigenpairs(s, d, rng, o);
+  EXPECT_GT(it.iterations, 0);
+  for (int k = 0; k < d; ++k) {
+    EXPECT_NEAR(it.values[k], lambda[k], 1e-9);
+    EXPECT_GT(std::abs(it.vectors.col(k).dot(q.col(k))), 1 - 1e-7);
+  }
+}
+
+TEST(Pca, SaveLoadRoundTrip) {
+  RowMatrixXf x = testing::LowRankImages(50, 100, 5, 0.05, 4);
+  Pca pca(3);
+  std::mt19937_64 rng(1);
+  pca.Fit(x, rng);
+  ArchiveWriter w("features");
+  SaveFeatureExtractor(pca, w);
+  const std::string bytes = w.Bytes();
+  ArchiveReader r(bytes, "features", "mem");
+  auto back = LoadFeatureExtractor(r);
+  ASSERT_EQ(back->name(), "pca");
+  EXPECT_EQ(back->output_dim(), 3);
+  EXPECT_EQ(back->Transform(x), pca.Transform(x));
+  EXPECT_EQ(dynamic_cast<Pca&>(*back).basis(), pca.basis());
+  std::string corrupt = bytes;
+  corrupt[bytes.size() / 3] ^= 8;
+  EXPECT_THROW({ ArchiveReader c(corrupt, "features", "mem"); LoadFeatureExtractor(c); }, Error);
+  EXPECT_THROW({ ArchiveReader c(bytes.substr(0, bytes.size() / 2), "features", "mem"); LoadFeatureExtractor(c); }, Error);
+}
+
+TEST(Pca, BadInputIsAnError) {
+  std::mt19937_64 rng(1);
+  Pca pca(5);
+  EXPECT_THROW(pca.Fit(RowMatrixXf(0, 10), rng), Error);
+  EXPECT_THROW(pca.Fit(RowMatrixXf::Zero(4, 10), rng), Error);  // D > N
+  EXPECT_THROW(pca.Fit(RowMatrixXf::Zero(10, 4), rng), Error);  // D > P
+  RowMatrixXf bad = RowMatrixXf::Zero(10, 10);
+  bad(2, 3) = std::numeric_limits<float>::infinity();
+  EXPECT_THROW(pca.Fit(bad, rng), Error);
+  EXPECT_THROW(pca.Transform(RowMatrixXf::Zero(2, 10)), Error);  // not fitted
+  pca.Fit(testing::LowRankImages(20, 10, 3, 0.1, 1), rng);
+  EXPECT_THROW(pca.Transform(RowMatrixXf::Zero(2, 11)), Error);
+  EXPECT_THROW(pca.Reconstruct(RowMatrixXf::Zero(2, 4)), Error);
+}
+
+TEST(Pca, ZeroVarianceComponentsStayOrthonormal) {
+  RowMatrixXf x = testing::LowRankImages(30, 50, 2, 0.0, 6);  // rank 2, ask for 6
+  Pca pca(6);
+  std::mt19937_64 rng(1);
+  pca.Fit(x, rng);
+  Eigen::MatrixXd b = pca.basis().cast<double>();
+  EXPECT_LT((b * b.transpose() - Eigen::MatrixXd::Identity(6, 6)).lpNorm<Eigen::Infinity>(), 1e-5);
+  EXPECT_NEAR(pca.explained_variance_ratio().head(2).sum(), 1.0, 1e-5);
+}
+
+}  // namespace
+}  // namespace grasptune

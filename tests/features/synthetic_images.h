@@ -1,0 +1,41 @@
+#pragma once
+// Image sets with known low-rank structure for the feature tests.
+#include <Eigen/Dense>
+#include <random>
+
+#include "features/feature_extractor.h"
+#include "nn/random.h"
+
+namespace grasptune::testing {
+
+// n images of p pixels: mean + sum_k s_k a_nk v_k + noise, with orthonormal
+// v_k and decreasing s_k, pixels around 0.5.
+inline RowMatrixXf LowRankImages(int n, int p, int rank, double noise, unsigned long long seed) {
+  std::mt19937_64 rng(seed);
+  Eigen::MatrixXd v(p, rank);
+  for (Eigen::Index i = 0; i < v.size(); ++i) v.data()[i] = Normal(rng);
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(v);
+  v = qr.householderQ() * Eigen::MatrixXd::Identity(p, rank);
+  RowMatrixXf x(n, p);
+  for (int i = 0; i < n; ++i) {
+    Eigen::VectorXd img = Eigen::VectorXd::Constant(p, 0.5);
+    for (int k = 0; k < rank; ++k) img += (3.0 / (1 + k)) * Normal(rng) * v.col(k);
+    for (int j = 0; j < p; ++j) img[j] += noise * Normal(rng);
+    x.row(i) = img.transpose().cast<float>();
+  }
+  return x;
+}
+
+// Largest principal angle (degrees) between the row spaces of a and b.
+inline double LargestPrincipalAngleDeg(const Eigen::MatrixXd& a_rows, const Eigen::MatrixXd& b_rows) {
+  auto orth = [](const Eigen::MatrixXd& m) {
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(m.transpose());
+    return Eigen::MatrixXd(qr.householderQ() * Eigen::MatrixXd::Identity(m.cols(), m.rows()));
+  };
+  Eigen::MatrixXd qa = orth(a_rows), qb = orth(b_rows);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(qa.transpose() * qb);
+  const double smallest = std::min(1.0, svd.singularValues().minCoeff());
+  return std::acos(smallest) * 180.0 / M_PI;
+}
+
+}  // namespace grasptune::testing
