@@ -8,7 +8,7 @@
 namespace grasptune {
 
 // SplitMix64 finaliser: a well-mixed 64-bit value from any 64-bit input.
-inline uint64_t MixSeed(uint64_t z) {
+inline uint64_t SplitMix64(uint64_t z) {
   z += 0x9e3779b97f4a7c15ull;
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
@@ -21,7 +21,7 @@ inline uint64_t DeriveSeed(uint64_t seed, std::string_view label) {
     h ^= c;
     h *= 1099511628211ull;
   }
-  return MixSeed(MixSeed(seed) ^ h);
+  return SplitMix64(SplitMix64(seed) ^ h);
 }
 
 }  // namespace grasptune

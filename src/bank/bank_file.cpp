@@ -1,0 +1,84 @@
+// ModuleBank model files: one util/archive of kind "system".
+#include <nlohmann/json.hpp>
+
+#include "bank/module_bank.h"
+#include "bank/training_json.h"
+#include "util/archive.h"
+#include "util/atomic_file.h"
+#include "util/error.h"
+#include "util/version.h"
+
+namespace grasptune {
+namespace {
+
+// Bumped whenever the fields below change; older files are refused by name.
+constexpr int64_t kBankFormat = 1;
+constexpr int64_t kMaxModules = 100000;
+
+}  // namespace
+
+std::string ModuleBank::SaveToBytes() const {
+  if (!extractor_) Fail("cannot save an empty module bank");
+  ArchiveWriter w("system");
+  w.I64("bank_format", kBankFormat);
+  w.Str("grasptune_version", kVersion);
+  w.Str("info", info_.dump());
+  SaveFeatureExtractor(*extractor_, w);
+  w.I64("modules", int64_t(modules_.size()));
+  for (const auto& m : modules_) {
+    ArchiveWriter c("module");
+    c.Str("class", m.key.grasp_class);
+    c.F64("azimuth_deg", m.key.azimuth_deg);
+    c.F64("elevation_deg", m.key.elevation_deg);
+    m.inverse.Save(c);
+    m.forward.Save(c);
+    c.Str("selection", SelectionToJson(m.selection).dump());
+    w.Child("module", c);
+  }
+  return w.Bytes();
+}
+
+void ModuleBank::Save(const std::filesystem::path& path) const {
+  CheckWritable(path, "model file");
+  WriteFileAtomic(path, SaveToBytes());
+}
+
+ModuleBank ModuleBank::Load(const std::filesystem::path& path) {
+  return LoadFromBytes(ReadFile(path, "model file"), path.string());
+}
+
+ModuleBank ModuleBank::LoadFromBytes(const std::string& bytes, const std::string& source) {
+  ArchiveReader r(bytes, "system", source);
+  const int64_t format = r.I64("bank_format");
+  if (format != kBankFormat)
+    Fail("model file '{}' has system format {}, this grasptune reads format {}", source, format, kBankFormat);
+  r.Str("grasptune_version");  // informative only; the format number decides compatibility
+  nlohmann::json info;
+  try {
+    info = nlohmann::json::parse(r.Str("info"));
+  } catch (const nlohmann::json::exception& e) {
+    Fail("model file '{}': its info record is not JSON ({})", source, e.what());
+  }
+  std::unique_ptr<FeatureExtractor> fe = LoadFeatureExtractor(r);
+  const int64_t count = r.I64("modules");
+  if (count < 1 || count > kMaxModules) Fail("model file '{}' is corrupt (module count {})", source, count);
+  std::vector<Module> modules;
+  for (int64_t i = 0; i < count; ++i) {
+    ArchiveReader c = r.Child("module", "module");
+    Module m;
+    m.key.grasp_class = c.Str("class");
+    m.key.azimuth_deg = c.F64("azimuth_deg");
+    m.key.elevation_deg = c.F64("elevation_deg");
+    m.inverse = Mdn::Load(c);
+    m.forward = Mlp::Load(c);
+    try {
+      m.selection = SelectionFromJson(nlohmann::json::parse(c.Str("selection")), c.source());
+    } catch (const nlohmann::json::parse_error& e) {
+      Fail("model file '{}': module {} selection is not JSON ({})", source, m.key.Label(), e.what());
+    }
+    modules.push_back(std::move(m));
+  }
+  return ModuleBank(std::move(fe), std::move(modules), std::move(info));
+}
+
+}  // namespace grasptune

@@ -1,0 +1,196 @@
+#include "bank/bank_training.h"
+
+#include <omp.h>
+
+#include <cmath>
+#include <limits>
+#include <mutex>
+
+#include <fmt/format.h>
+
+#include "bank/seeds.h"
+#include "bank/training_json.h"
+#include "hand/angles.h"
+#include "util/error.h"
+#include "util/progress.h"
+
+namespace grasptune {
+
+BankTrainOptions::BankTrainOptions() {
+  // Defaults measured to fit `grasptune reproduce` in its time budget: with
+  // about 300 training frames per module the validation loss stops improving
+  // within a few hundred iterations (see README "Training").
+  mdn.optimizer = OptimizerType::kScg;
+  mdn.optimizer_options.max_iterations = 300;
+  mdn.optimizer_options.patience = 30;
+  mlp.optimizer = OptimizerType::kRprop;
+  mlp.optimizer_options.max_iterations = 500;
+  mlp.optimizer_options.patience = 50;
+}
+
+bool BankTrainOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& e) {
+    if (error) *error = e;
+    return false;
+  };
+  if (mdn_hidden.empty() || mdn_kernels.empty() || mlp_hidden.empty()) return fail("every grid needs at least one value");
+  for (int v : mdn_hidden)
+    if (v < 1) return fail("MDN hidden units must be positive");
+  for (int v : mdn_kernels)
+    if (v < 1) return fail("MDN kernels must be positive");
+  for (int v : mlp_hidden)
+    if (v < 1) return fail("forward hidden units must be positive");
+  std::string why;
+  if (!mdn.optimizer_options.IsValid(&why)) return fail("MDN optimizer: " + why);
+  if (!mlp.optimizer_options.IsValid(&why)) return fail("forward optimizer: " + why);
+  if (threads < 0) return fail("threads must be >= 0");
+  return true;
+}
+
+nlohmann::json BankTrainOptions::ToJson() const {
+  auto train = [](const TrainOptions& t) {
+    return nlohmann::json{{"optimizer", OptimizerTypeToString(t.optimizer)},
+                          {"max_iterations", t.optimizer_options.max_iterations},
+                          {"patience", t.optimizer_options.patience},
+                          {"restarts", t.restarts}};
+  };
+  return {{"mdn_hidden", mdn_hidden}, {"mdn_kernels", mdn_kernels}, {"mlp_hidden", mlp_hidden},
+          {"mdn", train(mdn)},        {"mlp", train(mlp)},          {"seed", seed}};
+}
+
+std::string BankTrainSummary::BriefReport() const {
+  return fmt::format("trained {} modules ({} grid jobs) in {:.1f} s", modules, jobs, seconds);
+}
+
+std::string ModuleReport(const Module& m) {
+  const auto& s = m.selection;
+  const GridResult& a = s.mdn_grid.at(s.mdn_choice);
+  const GridResult& b = s.mlp_grid.at(s.mlp_choice);
+  return fmt::format("{}: MDN H={} K={} (val NLL {:.2f}, {} it, {}), forward L={} (val MSE {:.4g}, {} it), "
+                     "{} train / {} val frames",
+                     m.key.Label(), a.hidden, a.kernels, a.validation_score, a.iterations,
+                     TerminationToString(s.mdn_summary.termination), b.hidden, b.validation_score, b.iterations,
+                     s.train_frames, s.validation_frames);
+}
+
+namespace {
+
+struct Job {
+  int module = 0;
+  bool mdn = true;
+  int hidden = 0, kernels = 0;
+};
+
+struct JobResult {
+  Mdn mdn;
+  Mlp mlp;
+  TrainingSummary summary;
+  double score = std::numeric_limits<double>::infinity();
+};
+
+// A non-finite validation score (a diverged run) never wins.
+double Finite(double v) { return std::isfinite(v) ? v : std::numeric_limits<double>::infinity(); }
+
+JobResult RunJob(const Job& job, const ModuleData& d, const BankTrainOptions& options) {
+  JobResult r;
+  const std::string label = fmt::format("{}:{}:H{}:K{}", d.key.Label(), job.mdn ? "mdn" : "mlp", job.hidden, job.kernels);
+  if (job.mdn) {
+    TrainOptions t = options.mdn;
+    t.seed = DeriveSeed(options.seed, label);
+    r.mdn = Mdn(int(d.x_train.cols()), job.hidden, job.kernels, kNumAngles);
+    r.summary = TrainMdn(r.mdn, d.x_train, d.t_train, d.x_val, d.t_val, t);
+    r.score = Finite(r.mdn.MeanNegLogLikelihood(d.x_val, d.t_val));
+  } else {
+    TrainOptions t = options.mlp;
+    t.seed = DeriveSeed(options.seed, label);
+    r.mlp = Mlp({kNumAngles, job.hidden, int(d.x_train.cols())});
+    r.summary = TrainMlp(r.mlp, d.t_train, d.x_train, d.t_val, d.x_val, t);
+    r.score = Finite(MlpMeanSquaredError(r.mlp, d.t_val, d.x_val));
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<Module> TrainModules(const std::vector<ModuleData>& data, const BankTrainOptions& options,
+                                 BankTrainSummary* summary, const std::function<void(long, long)>& progress) {
+  std::string why;
+  if (!options.IsValid(&why)) Fail("bank training options: {}", why);
+  if (data.empty()) Fail("bank training: no modules to train");
+  for (const auto& d : data) {
+    if (d.x_train.rows() == 0) Fail("bank training: module {} has no training frames", d.key.Label());
+    if (d.x_val.rows() == 0) Fail("bank training: module {} has no validation frames", d.key.Label());
+  }
+  Stopwatch clock;
+  std::vector<Job> jobs;
+  for (int m = 0; m < int(data.size()); ++m) {
+    for (int h : options.mdn_hidden)
+      for (int k : options.mdn_kernels) jobs.push_back({m, true, h, k});
+    for (int l : options.mlp_hidden) jobs.push_back({m, false, l, 0});
+  }
+  std::vector<JobResult> results(jobs.size());
+  std::mutex mu;
+  long done = 0;
+  std::string error;
+  const int nt = options.threads > 0 ? options.threads : omp_get_max_threads();
+  // Biggest jobs first would balance better, but grid order keeps the schedule
+  // simple; the result does not depend on it either way.
+#pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
+  for (long j = 0; j < long(jobs.size()); ++j) {
+    try {
+      results[j] = RunJob(jobs[j], data[jobs[j].module], options);
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(mu);
+      if (error.empty()) error = e.what();
+    }
+    std::lock_guard<std::mutex> lock(mu);
+    ++done;
+    if (progress) progress(done, long(jobs.size()));
+  }
+  if (!error.empty()) Fail("bank training: {}", error);
+
+  std::vector<Module> modules(data.size());
+  for (size_t m = 0; m < data.size(); ++m) {
+    modules[m].key = data[m].key;
+    modules[m].selection.train_frames = int(data[m].x_train.rows());
+    modules[m].selection.validation_frames = int(data[m].x_val.rows());
+  }
+  // Selection after every job: strictly better wins, so the first grid point
+  // wins ties and the choice is reproducible.
+  std::vector<double> best_mdn(data.size(), INFINITY), best_mlp(data.size(), INFINITY);
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    const Job& job = jobs[j];
+    JobResult& r = results[j];
+    ModuleSelection& s = modules[job.module].selection;
+    GridResult g{job.hidden, job.kernels, r.score, r.summary.iterations, r.summary.seconds};
+    auto& grid = job.mdn ? s.mdn_grid : s.mlp_grid;
+    grid.push_back(g);
+    double& best = job.mdn ? best_mdn[job.module] : best_mlp[job.module];
+    int& choice = job.mdn ? s.mdn_choice : s.mlp_choice;
+    if (choice < 0 || r.score < best) {
+      best = r.score;
+      choice = int(grid.size()) - 1;
+      if (job.mdn) {
+        modules[job.module].inverse = std::move(r.mdn);
+        s.mdn_summary = r.summary;
+      } else {
+        modules[job.module].forward = std::move(r.mlp);
+        s.mlp_summary = r.summary;
+      }
+    }
+  }
+  for (const auto& m : modules)
+    if (!std::isfinite(m.selection.mdn_grid[m.selection.mdn_choice].validation_score) ||
+        !std::isfinite(m.selection.mlp_grid[m.selection.mlp_choice].validation_score))
+      Fail("bank training: every grid point of module {} diverged", m.key.Label());
+  if (summary) {
+    summary->modules = int(modules.size());
+    summary->jobs = int(jobs.size());
+    summary->seconds = clock.Seconds();
+    summary->module_reports.clear();
+    for (const auto& m : modules) summary->module_reports.push_back(ModuleReport(m));
+  }
+  return modules;
+}
+
+}  // namespace grasptune

@@ -1,0 +1,56 @@
+#pragma once
+// Training the modules of a bank with the paper's model selection (Table 1):
+// per module, the MDN over hidden units H x kernels K (keep the highest
+// validation likelihood) and the forward MLP over hidden units L (keep the
+// lowest validation error). Every (module, grid point) is an independent job
+// with its own seed derived from (seed, module, grid point); jobs run in
+// parallel and the selection is made after all finish, so the result is the
+// same as a serial run's whatever the thread count.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "bank/module.h"
+
+namespace grasptune {
+
+// Training and validation data of one module: features x (N x D) and joint
+// angles t (N x 16).
+struct ModuleData {
+  ModuleKey key;
+  Eigen::MatrixXd x_train, t_train, x_val, t_val;
+};
+
+struct BankTrainOptions {
+  std::vector<int> mdn_hidden{5, 7, 9};
+  std::vector<int> mdn_kernels{3, 4, 5, 6, 7, 8, 9, 10};
+  std::vector<int> mlp_hidden{5, 7, 9};
+  TrainOptions mdn;  // optimizer, limits, patience, restarts (seed is overridden per job)
+  TrainOptions mlp;
+  uint64_t seed = 1;
+  int threads = 0;  // 0: OpenMP's default
+  BankTrainOptions();
+  bool IsValid(std::string* error) const;
+  nlohmann::json ToJson() const;
+};
+
+struct BankTrainSummary {
+  int modules = 0, jobs = 0;
+  double seconds = 0;
+  std::vector<std::string> module_reports;  // one line per module
+  std::string BriefReport() const;
+};
+
+// `progress(done, total)` after each finished job (may be null; called from
+// worker threads, serialised).
+std::vector<Module> TrainModules(const std::vector<ModuleData>& data, const BankTrainOptions& options,
+                                 BankTrainSummary* summary = nullptr,
+                                 const std::function<void(long, long)>& progress = nullptr);
+
+// One line: "PG@0: MDN H=9 K=4 (val NLL -12.3, 210 it), forward L=7 (val MSE 0.41), 300/300 frames".
+std::string ModuleReport(const Module& m);
+
+}  // namespace grasptune

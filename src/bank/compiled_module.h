@@ -1,0 +1,38 @@
+#pragma once
+// A module's two networks flattened into float matrices for estimation, with
+// the input and target standardisations folded into the weights, so a batch
+// costs a handful of small dense products and no allocation per image.
+// Training keeps the double-precision Mdn/Mlp; this is only their evaluator.
+#include <Eigen/Core>
+
+#include "bank/module.h"
+#include "hand/angles.h"
+
+namespace grasptune {
+
+using RowMatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// Scratch reused across calls (one per thread).
+struct ModuleScratch {
+  RowMatrixF hidden, logits, poses, forward_hidden, expected;
+};
+
+class CompiledModule {
+ public:
+  // Checks that the networks fit together (MDN inputs = MLP outputs = D,
+  // MDN outputs = MLP inputs = 16); throws Error naming the module otherwise.
+  explicit CompiledModule(const Module& m);
+  int dims() const { return dims_; }
+  // features: n x D (row-major, raw feature units). Writes n x 16 candidate
+  // poses (the mean of the most probable kernel, degrees) and n squared
+  // errors ||x - forward(t)||^2.
+  void Evaluate(const float* features, int n, float* poses, int pose_stride, float* errors,
+                int error_stride, ModuleScratch& s) const;
+
+ private:
+  int dims_ = 0, hidden_ = 0, kernels_ = 0, forward_hidden_ = 0;
+  RowMatrixF w1_, wl_, wm_, f1_, f2_;  // D x H, H x K, H x (16 K), 16 x L, L x D
+  Eigen::RowVectorXf b1_, bl_, bm_, c1_, c2_;
+};
+
+}  // namespace grasptune

@@ -1,0 +1,34 @@
+#include "bank/image_projector.h"
+
+#include "features/pca.h"
+
+namespace grasptune {
+
+ImageProjector::ImageProjector(const FeatureExtractor& fe)
+    : fe_(&fe), pixels_(fe.input_dim()), dims_(fe.output_dim()) {
+  if (const auto* pca = dynamic_cast<const Pca*>(&fe)) {
+    folded_ = true;
+    basis_t_ = (pca->basis().transpose() / 255.0f);
+    offset_ = (pca->basis() * pca->mean()).transpose();
+  }
+}
+
+void ImageProjector::Project(const uint8_t* images, int n, float* features, std::vector<float>& scratch) const {
+  const size_t count = size_t(n) * pixels_;
+  if (scratch.size() < count) scratch.resize(count);
+  if (folded_) {
+    for (size_t i = 0; i < count; ++i) scratch[i] = images[i];
+  } else {
+    for (size_t i = 0; i < count; ++i) scratch[i] = images[i] * (1.0f / 255.0f);
+  }
+  Eigen::Map<const RowMatrixF> p(scratch.data(), n, pixels_);
+  Eigen::Map<RowMatrixF> x(features, n, dims_);
+  if (folded_) {
+    x.noalias() = p * basis_t_;
+    x.rowwise() -= offset_;
+  } else {
+    fe_->Transform(p, x);
+  }
+}
+
+}  // namespace grasptune

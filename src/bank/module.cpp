@@ -1,0 +1,20 @@
+#include "bank/module.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace grasptune {
+
+std::string ModuleKey::Label() const {
+  std::string s = fmt::format("{}@{:g}", grasp_class, azimuth_deg);
+  if (elevation_deg != 0) s += fmt::format("/{:g}", elevation_deg);
+  return s;
+}
+
+bool ModuleKey::operator==(const ModuleKey& o) const {
+  return grasp_class == o.grasp_class && std::abs(azimuth_deg - o.azimuth_deg) < 1e-6 &&
+         std::abs(elevation_deg - o.elevation_deg) < 1e-6;
+}
+
+}  // namespace grasptune

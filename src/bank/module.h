@@ -1,0 +1,45 @@
+#pragma once
+// One candidate-hand-configuration module CHC_ij of the paper: tuned to one
+// grasp class and one viewpoint, an inverse MDN (features -> most probable
+// pose) and a forward MLP (pose -> expected features), plus the model
+// selection that chose their sizes and how they were trained.
+#include <string>
+#include <vector>
+
+#include "nn/mdn.h"
+#include "nn/mlp.h"
+
+namespace grasptune {
+
+struct ModuleKey {
+  std::string grasp_class;
+  double azimuth_deg = 0;
+  double elevation_deg = 0;
+  std::string Label() const;  // "PG@-20" (elevation appended when non-zero: "PG@-20/10")
+  bool operator==(const ModuleKey& o) const;
+};
+
+// One point of the model-selection grid and its validation score.
+struct GridResult {
+  int hidden = 0;
+  int kernels = 0;  // MDN only (0 for the forward MLP)
+  double validation_score = 0;  // MDN: mean NLL (lower = higher likelihood); MLP: mean squared error
+  int iterations = 0;
+  double seconds = 0;
+};
+
+struct ModuleSelection {
+  std::vector<GridResult> mdn_grid, mlp_grid;  // every point tried, in grid order
+  int mdn_choice = -1, mlp_choice = -1;        // index of the kept point in each grid
+  TrainingSummary mdn_summary, mlp_summary;    // of the kept networks
+  int train_frames = 0, validation_frames = 0;
+};
+
+struct Module {
+  ModuleKey key;
+  Mdn inverse;  // features (D) -> joint angles (16)
+  Mlp forward;  // joint angles (16) -> features (D)
+  ModuleSelection selection;
+};
+
+}  // namespace grasptune

@@ -1,0 +1,147 @@
+#include "bank/module_bank.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "util/error.h"
+
+namespace grasptune {
+namespace {
+
+// Images per block: a block's converted pixels (32 x 13,230 floats, 1.7 MB)
+// stay near the core that projects them, and every block is a GEMM large
+// enough to run at full speed. Blocks are fixed slices of the batch, so the
+// result does not depend on the number of threads.
+constexpr int kBlock = 32;
+
+struct BlockScratch {
+  std::vector<float> pixels;
+  RowMatrixF candidates;  // n x (M * 16)
+  ModuleScratch module;
+};
+
+BlockScratch& ThreadScratch() {
+  thread_local BlockScratch s;
+  return s;
+}
+
+}  // namespace
+
+bool EstimateOptions::IsValid(std::string* error) const {
+  if (soft_combination && !(temperature > 0 && std::isfinite(temperature))) {
+    if (error) *error = "soft combination needs a positive, finite temperature";
+    return false;
+  }
+  if (threads < 0) {
+    if (error) *error = "threads must be >= 0";
+    return false;
+  }
+  return true;
+}
+
+ModuleBank::ModuleBank(std::unique_ptr<FeatureExtractor> extractor, std::vector<Module> modules, nlohmann::json info)
+    : extractor_(std::move(extractor)), modules_(std::move(modules)), info_(std::move(info)) {
+  if (!extractor_) Fail("module bank: no feature extractor");
+  if (modules_.empty()) Fail("module bank: no modules");
+  for (size_t i = 0; i < modules_.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (modules_[i].key == modules_[j].key) Fail("module bank: module {} appears twice", modules_[i].key.Label());
+  Compile();
+}
+
+ModuleBank::ModuleBank(ModuleBank&&) noexcept = default;
+ModuleBank& ModuleBank::operator=(ModuleBank&&) noexcept = default;
+ModuleBank::~ModuleBank() = default;
+
+void ModuleBank::Compile() {
+  projector_ = ImageProjector(*extractor_);
+  compiled_.clear();
+  for (const auto& m : modules_) {
+    compiled_.emplace_back(m);
+    if (compiled_.back().dims() != extractor_->output_dim())
+      Fail("module {} expects {} features, the extractor gives {}", m.key.Label(), compiled_.back().dims(),
+           extractor_->output_dim());
+  }
+}
+
+int ModuleBank::FindModule(const ModuleKey& key) const {
+  for (size_t i = 0; i < modules_.size(); ++i)
+    if (modules_[i].key == key) return int(i);
+  return -1;
+}
+
+RowMatrixF ModuleBank::Features(const uint8_t* images, size_t n, int threads) const {
+  RowMatrixF f(n, projector_.dims());
+  const long blocks = long((n + kBlock - 1) / kBlock);
+  const int nt = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel for schedule(static) num_threads(nt) if (blocks > 1)
+  for (long b = 0; b < blocks; ++b) {
+    const size_t r0 = size_t(b) * kBlock;
+    const int rows = int(std::min<size_t>(kBlock, n - r0));
+    projector_.Project(images + r0 * projector_.pixels(), rows, f.data() + r0 * f.cols(), ThreadScratch().pixels);
+  }
+  return f;
+}
+
+Estimates ModuleBank::Estimate(const uint8_t* images, size_t n, const EstimateOptions& options) const {
+  Estimates out;
+  EstimateInto(images, n, options, &out);
+  return out;
+}
+
+void ModuleBank::EstimateInto(const uint8_t* images, size_t n, const EstimateOptions& options, Estimates* out) const {
+  std::string why;
+  if (!options.IsValid(&why)) Fail("estimate: {}", why);
+  if (compiled_.empty()) Fail("estimate: the module bank is empty (train or load a model first)");
+  const int m = num_modules(), d = projector_.dims();
+  out->angles.resize(n, kNumAngles);
+  out->selected.resize(n);
+  out->errors.resize(n, m);
+  out->features.resize(n, d);
+  const long blocks = long((n + kBlock - 1) / kBlock);
+  if (blocks <= 1) {
+    if (n > 0) EstimateBlock(images, int(n), options, out, 0);
+    return;
+  }
+  const int nt = options.threads > 0 ? options.threads : omp_get_max_threads();
+#pragma omp parallel for schedule(static) num_threads(nt)
+  for (long b = 0; b < blocks; ++b) {
+    const size_t r0 = size_t(b) * kBlock;
+    EstimateBlock(images + r0 * projector_.pixels(), int(std::min<size_t>(kBlock, n - r0)), options, out, r0);
+  }
+}
+
+void ModuleBank::EstimateBlock(const uint8_t* images, int n, const EstimateOptions& options, Estimates* out,
+                               size_t row0) const {
+  BlockScratch& s = ThreadScratch();
+  const int m = num_modules();
+  float* x = out->features.data() + row0 * out->features.cols();
+  projector_.Project(images, n, x, s.pixels);
+  s.candidates.resize(n, m * kNumAngles);
+  float* err = out->errors.data() + row0 * m;
+  for (int j = 0; j < m; ++j)
+    compiled_[j].Evaluate(x, n, s.candidates.data() + j * kNumAngles, int(s.candidates.cols()), err + j, m, s.module);
+  for (int i = 0; i < n; ++i) {
+    const float* e = err + size_t(i) * m;
+    const int best = int(std::min_element(e, e + m) - e);  // first minimum on ties
+    out->selected[row0 + i] = best;
+    auto row = out->angles.row(row0 + i);
+    if (!options.soft_combination) {
+      row = s.candidates.row(i).segment<kNumAngles>(best * kNumAngles);
+      continue;
+    }
+    // Softmax of -err / T, shifted by the best error so it cannot overflow.
+    double total = 0;
+    Eigen::Matrix<double, 1, kNumAngles> acc = Eigen::Matrix<double, 1, kNumAngles>::Zero();
+    for (int j = 0; j < m; ++j) {
+      const double w = std::exp(-(double(e[j]) - e[best]) / options.temperature);
+      total += w;
+      acc += w * s.candidates.row(i).segment<kNumAngles>(j * kNumAngles).cast<double>();
+    }
+    row = (acc / total).cast<float>();
+  }
+}
+
+}  // namespace grasptune

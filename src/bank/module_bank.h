@@ -1,0 +1,80 @@
+#pragma once
+// The paper's system: a feature extractor (FE), a bank of modules CHC_ij (one
+// per grasp class and viewpoint), and the selection HCS: every module proposes
+// a pose and the one whose forward model best re-predicts the observed
+// features wins. The winner's class and view are the system's recognition.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bank/compiled_module.h"
+#include "bank/image_projector.h"
+#include "bank/module.h"
+#include "features/feature_extractor.h"
+
+namespace grasptune {
+
+struct EstimateOptions {
+  // The paper's future work: weight every module's candidate by
+  // softmax(-err / temperature) instead of keeping only the best one.
+  bool soft_combination = false;
+  double temperature = 1.0;  // in squared feature units
+  int threads = 0;           // 0: OpenMP's default
+  bool IsValid(std::string* error) const;
+};
+
+struct Estimates {
+  RowMatrixF angles;      // N x 16, degrees
+  std::vector<int> selected;  // N, index of the module with the smallest error
+  RowMatrixF errors;      // N x M, err_ij = ||x - x_ij||^2 per module
+  RowMatrixF features;    // N x D
+  int size() const { return int(selected.size()); }
+};
+
+class ModuleBank {
+ public:
+  ModuleBank() = default;
+  ModuleBank(std::unique_ptr<FeatureExtractor> extractor, std::vector<Module> modules, nlohmann::json info = {});
+  ModuleBank(ModuleBank&&) noexcept;
+  ModuleBank& operator=(ModuleBank&&) noexcept;
+  ~ModuleBank();
+
+  const FeatureExtractor& extractor() const { return *extractor_; }
+  const std::vector<Module>& modules() const { return modules_; }
+  int num_modules() const { return int(modules_.size()); }
+  int FindModule(const ModuleKey& key) const;  // -1 when absent
+  int pixels() const { return projector_.pixels(); }
+  // What the bank was trained from and how (data set options, split, grid,
+  // summaries): free-form JSON saved with the model.
+  const nlohmann::json& info() const { return info_; }
+  nlohmann::json& info() { return info_; }
+
+  // images: n * pixels() bytes (8-bit gray, row-major, the training size).
+  Estimates Estimate(const uint8_t* images, size_t n, const EstimateOptions& options = {}) const;
+  // Same, reusing `out`'s buffers (no allocation once warm, for one image at a time).
+  void EstimateInto(const uint8_t* images, size_t n, const EstimateOptions& options, Estimates* out) const;
+  // Features only (the FE stage), n x D.
+  RowMatrixF Features(const uint8_t* images, size_t n, int threads = 0) const;
+
+  // One file, util/archive kind "system": version, info JSON, extractor,
+  // modules with their selection results and training summaries.
+  void Save(const std::filesystem::path& path) const;
+  std::string SaveToBytes() const;
+  static ModuleBank Load(const std::filesystem::path& path);
+  static ModuleBank LoadFromBytes(const std::string& bytes, const std::string& source);
+
+ private:
+  void Compile();
+  void EstimateBlock(const uint8_t* images, int n, const EstimateOptions& options, Estimates* out,
+                     size_t row0) const;
+  std::unique_ptr<FeatureExtractor> extractor_;
+  std::vector<Module> modules_;
+  nlohmann::json info_;
+  ImageProjector projector_;
+  std::vector<CompiledModule> compiled_;
+};
+
+}  // namespace grasptune

@@ -1,0 +1,66 @@
+#include "bank/compiled_module.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "util/error.h"
+
+namespace grasptune {
+namespace {
+
+// A module with random weights and non-trivial standardisations: the float
+// evaluator must agree with the reference double Mdn/Mlp predictions.
+Module RandomModule(int d, int h, int k, int l, std::mt19937_64& rng) {
+  std::normal_distribution<double> g(0, 1);
+  Module m;
+  m.key = {"PG", 20, 0};
+  m.inverse = Mdn(d, h, k, kNumAngles);
+  m.inverse.parameters() = Eigen::VectorXd::NullaryExpr(m.inverse.num_parameters(), [&] { return g(rng); });
+  m.inverse.input_standardizer().Fit(Eigen::MatrixXd::NullaryExpr(50, d, [&] { return 3 + 2 * g(rng); }));
+  m.inverse.target_standardizer().Fit(Eigen::MatrixXd::NullaryExpr(50, kNumAngles, [&] { return 40 + 20 * g(rng); }));
+  m.forward = Mlp({kNumAngles, l, d});
+  m.forward.InitRandom(rng);
+  m.forward.input_standardizer().Fit(Eigen::MatrixXd::NullaryExpr(50, kNumAngles, [&] { return 40 + 20 * g(rng); }));
+  m.forward.target_standardizer().Fit(Eigen::MatrixXd::NullaryExpr(50, d, [&] { return -1 + 5 * g(rng); }));
+  return m;
+}
+
+TEST(CompiledModule, MatchesReferenceNetworks) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g(0, 1);
+  const int d = 30, n = 40;
+  Module m = RandomModule(d, 9, 10, 7, rng);
+  CompiledModule c(m);
+  Eigen::MatrixXd x = Eigen::MatrixXd::NullaryExpr(n, d, [&] { return 3 + 2 * g(rng); });
+  RowMatrixF xf = x.cast<float>();
+  RowMatrixF poses(n, kNumAngles);
+  std::vector<float> err(n);
+  ModuleScratch s;
+  c.Evaluate(xf.data(), n, poses.data(), kNumAngles, err.data(), 1, s);
+
+  // Reference: inverse on the same float-rounded inputs, forward on the candidate.
+  Eigen::MatrixXd xr = xf.cast<double>();
+  Eigen::MatrixXd t = m.inverse.PredictMostProbable(xr);
+  Eigen::MatrixXd back = m.forward.Predict(t);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < kNumAngles; ++j) EXPECT_NEAR(poses(i, j), t(i, j), 1e-3 * (1 + std::abs(t(i, j)))) << i;
+    const double e = (xr.row(i) - back.row(i)).squaredNorm();
+    EXPECT_NEAR(err[i], e, 1e-3 * (1 + e)) << i;
+  }
+}
+
+TEST(CompiledModule, RejectsMismatchedNetworks) {
+  std::mt19937_64 rng(1);
+  Module m = RandomModule(30, 5, 3, 5, rng);
+  m.forward = Mlp({kNumAngles, 5, 20});  // produces 20 features, the MDN reads 30
+  m.forward.InitRandom(rng);
+  EXPECT_THROW(CompiledModule{m}, Error);
+  Module untrained;
+  untrained.inverse = Mdn(30, 5, 3, kNumAngles);
+  untrained.forward = Mlp({kNumAngles, 5, 30});
+  EXPECT_THROW(CompiledModule{untrained}, Error);
+}
+
+}  // namespace
+}  // namespace grasptune

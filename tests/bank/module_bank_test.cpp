@@ -1,0 +1,228 @@
+#include "bank/module_bank.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "features/pca.h"
+#include "synthetic_bank.h"
+#include "util/error.h"
+
+namespace grasptune {
+namespace {
+
+using namespace grasptune::testing;
+
+// Two classes, trained on one set of frames and tested on fresh ones.
+struct Problem {
+  SyntheticFrames train, val, test;
+  ModuleBank bank;
+};
+
+std::vector<ModuleData> ModuleDataFor(const ModuleBank& features_of, const SyntheticFrames& train,
+                                      const SyntheticFrames& val) {
+  RowMatrixF xt = features_of.Features(train.images.data(), train.cls.size());
+  RowMatrixF xv = features_of.Features(val.images.data(), val.cls.size());
+  std::vector<ModuleData> data(2);
+  for (int c = 0; c < 2; ++c) {
+    data[c].key = {c == 0 ? "AA" : "BB", 0, 0};
+    auto pick = [c](const SyntheticFrames& f, const RowMatrixF& x, Eigen::MatrixXd* xo, Eigen::MatrixXd* to) {
+      std::vector<int> rows;
+      for (int i = 0; i < int(f.cls.size()); ++i)
+        if (f.cls[i] == c) rows.push_back(i);
+      xo->resize(rows.size(), x.cols());
+      to->resize(rows.size(), kNumAngles);
+      for (size_t r = 0; r < rows.size(); ++r) {
+        xo->row(r) = x.row(rows[r]).cast<double>();
+        to->row(r) = f.angles.row(rows[r]);
+      }
+    };
+    pick(train, xt, &data[c].x_train, &data[c].t_train);
+    pick(val, xv, &data[c].x_val, &data[c].t_val);
+  }
+  return data;
+}
+
+// Builds the bank the way the experiments do: PCA on the training images,
+// then modules trained on PCA features. A throw-away bank with placeholder
+// modules gives the features (so training and estimation share one FE path).
+ModuleBank TrainBank(const SyntheticFrames& train, const SyntheticFrames& val, int threads, uint64_t seed,
+                     BankTrainSummary* summary = nullptr) {
+  std::mt19937_64 rng(seed);
+  auto make_pca = [&] {
+    auto pca = std::make_unique<Pca>(8);
+    std::mt19937_64 r(seed);
+    pca->Fit(ToFloatImages(train.images), r);
+    return pca;
+  };
+  // Placeholder module: any trained pair of the right sizes.
+  Module placeholder;
+  placeholder.key = {"tmp", 0, 0};
+  placeholder.inverse = Mdn(8, 2, 1, kNumAngles);
+  placeholder.inverse.input_standardizer().Fit(Eigen::MatrixXd::Random(4, 8));
+  placeholder.inverse.target_standardizer().Fit(Eigen::MatrixXd::Random(4, kNumAngles));
+  placeholder.forward = Mlp({kNumAngles, 2, 8});
+  placeholder.forward.input_standardizer().Fit(Eigen::MatrixXd::Random(4, kNumAngles));
+  placeholder.forward.target_standardizer().Fit(Eigen::MatrixXd::Random(4, 8));
+  std::vector<Module> one;
+  one.push_back(std::move(placeholder));
+  ModuleBank fe_only(make_pca(), std::move(one));
+  BankTrainOptions o = SmallGrid();
+  o.threads = threads;
+  o.seed = seed;
+  std::vector<Module> modules = TrainModules(ModuleDataFor(fe_only, train, val), o, summary);
+  return ModuleBank(make_pca(), std::move(modules), nlohmann::json{{"note", "synthetic"}});
+}
+
+class BankTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    std::mt19937_64 rng(42);
+    SyntheticClass a = MakeClass(rng), b = MakeClass(rng);
+    problem_ = new Problem;
+    for (auto* f : {&problem_->train, &problem_->val, &problem_->test}) {
+      AddFrames(a, 0, 120, rng, f);
+      AddFrames(b, 1, 120, rng, f);
+    }
+    problem_->bank = TrainBank(problem_->train, problem_->val, 2, 3);
+  }
+  static void TearDownTestSuite() { delete problem_; }
+  static Problem* problem_;
+};
+Problem* BankTest::problem_ = nullptr;
+
+TEST_F(BankTest, SelectionPicksTheRightModuleAndPosesAreAccurate) {
+  const auto& test = problem_->test;
+  Estimates e = problem_->bank.Estimate(test.images.data(), test.cls.size());
+  ASSERT_EQ(e.size(), int(test.cls.size()));
+  int right = 0;
+  double sq_err = 0, sq_spread = 0;
+  Eigen::RowVectorXd mean = test.angles.colwise().mean();
+  for (int i = 0; i < e.size(); ++i) {
+    right += e.selected[i] == test.cls[i];
+    // The selected module's error is the row minimum.
+    EXPECT_FLOAT_EQ(e.errors(i, e.selected[i]), e.errors.row(i).minCoeff());
+    sq_err += (e.angles.row(i).cast<double>() - test.angles.row(i)).squaredNorm();
+    sq_spread += (test.angles.row(i) - mean).squaredNorm();
+  }
+  EXPECT_GE(right, 0.97 * e.size());
+  EXPECT_LT(sq_err / sq_spread, 0.1);  // RMS in the paper's sense, far below 1
+}
+
+TEST_F(BankTest, SoftCombinationLimits) {
+  const auto& test = problem_->test;
+  const ModuleBank& bank = problem_->bank;
+  Estimates hard = bank.Estimate(test.images.data(), 20);
+  EstimateOptions cold;
+  cold.soft_combination = true;
+  cold.temperature = 1e-9;  // all weight on the best module
+  Estimates c = bank.Estimate(test.images.data(), 20, cold);
+  EXPECT_TRUE(c.angles.isApprox(hard.angles, 1e-5f));
+  EstimateOptions hot = cold;
+  hot.temperature = 1e12;  // equal weights: the mean of the candidates
+  Estimates h = bank.Estimate(test.images.data(), 20, hot);
+  // With equal weights the estimate lies between the two candidates; it is
+  // not the hard one unless the candidates coincide.
+  EXPECT_GT((h.angles - hard.angles).norm(), 1.0f);
+  EstimateOptions bad = cold;
+  bad.temperature = 0;
+  EXPECT_THROW(bank.Estimate(test.images.data(), 2, bad), Error);
+}
+
+TEST_F(BankTest, BatchedThreadedAndSingleAgree) {
+  const auto& test = problem_->test;
+  const ModuleBank& bank = problem_->bank;
+  const size_t n = test.cls.size();
+  EstimateOptions one;
+  one.threads = 1;
+  Estimates a = bank.Estimate(test.images.data(), n, one);
+  Estimates b = bank.Estimate(test.images.data(), n);
+  EXPECT_EQ(a.angles, b.angles);  // thread count does not change a single bit
+  EXPECT_EQ(a.selected, b.selected);
+  Estimates single;
+  for (size_t i = 0; i < n; i += 37) {
+    bank.EstimateInto(test.images.data() + i * kPixels, 1, one, &single);
+    EXPECT_EQ(single.selected[0], a.selected[i]);
+    EXPECT_TRUE(single.angles.row(0).isApprox(a.angles.row(i), 1e-4f));
+  }
+}
+
+TEST_F(BankTest, SaveLoadRoundTripGivesIdenticalEstimates) {
+  const auto& test = problem_->test;
+  const ModuleBank& bank = problem_->bank;
+  const auto path = std::filesystem::temp_directory_path() / "grasptune_bank_test.gtm";
+  bank.Save(path);
+  ModuleBank loaded = ModuleBank::Load(path);
+  std::filesystem::remove(path);
+  ASSERT_EQ(loaded.num_modules(), 2);
+  EXPECT_EQ(loaded.modules()[1].key.grasp_class, "BB");
+  EXPECT_EQ(loaded.info()["note"], "synthetic");
+  EXPECT_EQ(loaded.modules()[0].selection.mdn_grid.size(), 4u);
+  EXPECT_EQ(loaded.modules()[0].selection.mdn_choice, bank.modules()[0].selection.mdn_choice);
+  Estimates a = bank.Estimate(test.images.data(), test.cls.size());
+  Estimates b = loaded.Estimate(test.images.data(), test.cls.size());
+  EXPECT_EQ(a.angles, b.angles);
+  EXPECT_EQ(a.errors, b.errors);
+  EXPECT_EQ(a.selected, b.selected);
+}
+
+TEST_F(BankTest, BadModelFilesAreErrors) {
+  std::string bytes = problem_->bank.SaveToBytes();
+  EXPECT_NO_THROW(ModuleBank::LoadFromBytes(bytes, "mem"));
+  std::string flipped = bytes;
+  flipped[bytes.size() / 3] ^= 0x10;
+  EXPECT_THROW(ModuleBank::LoadFromBytes(flipped, "mem"), Error);
+  EXPECT_THROW(ModuleBank::LoadFromBytes(bytes.substr(0, bytes.size() / 2), "mem"), Error);
+  EXPECT_THROW(ModuleBank::LoadFromBytes("not a model", "mem"), Error);
+  ArchiveWriter other("mdn");
+  other.I64("bank_format", 1);
+  EXPECT_THROW(ModuleBank::LoadFromBytes(other.Bytes(), "mem"), Error);  // wrong kind
+  ArchiveWriter future("system");
+  future.I64("bank_format", 99);
+  try {
+    ModuleBank::LoadFromBytes(future.Bytes(), "model.gtm");
+    FAIL() << "a future format must be refused";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("model.gtm"), std::string::npos);
+  }
+  EXPECT_THROW(ModuleBank::Load("/nonexistent/dir/model.gtm"), Error);
+}
+
+TEST(BankTraining, SameResultWhateverTheThreadCount) {
+  std::mt19937_64 rng(9);
+  SyntheticClass a = MakeClass(rng), b = MakeClass(rng);
+  SyntheticFrames train, val;
+  for (auto* f : {&train, &val}) {
+    AddFrames(a, 0, 60, rng, f);
+    AddFrames(b, 1, 60, rng, f);
+  }
+  BankTrainSummary s1, s2;
+  ModuleBank one = TrainBank(train, val, 1, 5, &s1);
+  ModuleBank two = TrainBank(train, val, 2, 5, &s2);
+  EXPECT_EQ(s1.jobs, 2 * (2 * 2 + 1));
+  for (int m = 0; m < 2; ++m) {
+    EXPECT_EQ(one.modules()[m].inverse.parameters(), two.modules()[m].inverse.parameters());
+    EXPECT_EQ(one.modules()[m].forward.parameters(), two.modules()[m].forward.parameters());
+    EXPECT_EQ(one.modules()[m].selection.mdn_choice, two.modules()[m].selection.mdn_choice);
+  }
+  EXPECT_EQ(s1.module_reports, s2.module_reports);
+  BankTrainSummary s3;
+  ModuleBank other_seed = TrainBank(train, val, 2, 6, &s3);
+  EXPECT_NE(one.modules()[0].inverse.parameters(), other_seed.modules()[0].inverse.parameters());
+}
+
+TEST(BankTraining, BadInput) {
+  std::vector<ModuleData> none;
+  EXPECT_THROW(TrainModules(none, SmallGrid()), Error);
+  std::vector<ModuleData> empty(1);
+  empty[0].key = {"PG", 0, 0};
+  EXPECT_THROW(TrainModules(empty, SmallGrid()), Error);
+  BankTrainOptions o = SmallGrid();
+  o.mdn_kernels.clear();
+  std::string why;
+  EXPECT_FALSE(o.IsValid(&why));
+}
+
+}  // namespace
+}  // namespace grasptune
