@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include "nn/gmm.h"
 #include "nn/mdn.h"
@@ -115,6 +116,21 @@ TEST(Mdn, SameSeedSameBytes) {
   Mdn c(1, 5, 3, 1);
   TrainMdn(c, x, t, {}, {}, o);
   EXPECT_NE(a.parameters(), c.parameters());
+}
+
+TEST(Mdn, SameBytesWhateverTheThreadCount) {
+  Eigen::MatrixXd x, t;
+  testing::BishopData(300, 7, &x, &t);
+  TrainOptions o = BishopOptions();
+  o.optimizer_options.max_iterations = 20;
+  const int saved = omp_get_max_threads();
+  Mdn one(1, 5, 3, 1), two(1, 5, 3, 1);
+  omp_set_num_threads(1);
+  TrainMdn(one, x, t, {}, {}, o);
+  omp_set_num_threads(2);
+  TrainMdn(two, x, t, {}, {}, o);
+  omp_set_num_threads(saved);
+  EXPECT_EQ(one.parameters(), two.parameters());
 }
 
 TEST(Mdn, SaveLoadRoundTrip) {
