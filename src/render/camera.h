@@ -21,9 +21,9 @@ struct OrbitFrame {
 };
 
 // The frame of a hand's REST pose. The pivot is the centre of the rest mesh's
-// bounding box in the (thumb, up, palm) axes, moved a little towards the palm
-// because closing fingers curl that way; this keeps grasp postures inside the
-// frame at every paper view.
+// bounding box in the (thumb, up, palm) axes, moved 12 mm towards the palm
+// (closing fingers curl that way) and 3 mm towards the thumb; this keeps grasp
+// postures inside the frame at every paper view.
 OrbitFrame OrbitFrameFromHand(const HandModel& hand);
 
 // A pinhole camera in sample space (the supersampled raster): x right, y down,
