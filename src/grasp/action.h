@@ -42,8 +42,22 @@ GraspAction GenerateAction(const HandModel& hand, const GraspClass& grasp,
 
 // Final posture for `object`: closes each digit along its coupled closing path
 // until its skin touches the object (no penetration deeper than 1 mm).
+// Closing paths run from `preshape` to grasp.closed.
 JointAngles CloseOnObject(const HandModel& hand, const GraspClass& grasp, const GraspObject& object,
                           const JointAngles& preshape);
+// Same with explicit path ends (per-action resting flexion of non-contact
+// digits, for instance).
+JointAngles CloseOnObject(const HandModel& hand, const GraspClass& grasp, const GraspObject& object,
+                          const JointAngles& preshape, const JointAngles& target);
+
+// Where the object of `grasp` sits for a hand whose preshape is `open`
+// (nominal placement of the class, varied by a few mm and degrees from rng).
+GraspObject PlaceObject(const HandModel& hand, const GraspClass& grasp, const JointAngles& open,
+                        double diameter_m, std::mt19937_64& rng);
+// `a` with the thumb at its lower limits, extended into the palm plane: the
+// posture objects are placed against, and where a thumb that starts inside
+// the object escapes to.
+JointAngles ThumbTucked(const JointAngles& a);
 
 struct ContactReport {
   double max_penetration_mm = 0;             // deepest skin vertex inside the object

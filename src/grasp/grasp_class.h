@@ -26,6 +26,23 @@ struct GraspClass {
   double cylinder_length_mm = 0;            // for cylinders
   std::vector<Digit> contact_digits;        // digits that must touch the object
   Placement placement = Placement::kPalm;
+  // The closing path of every digit runs in a straight line in angle space
+  // from `open` (the widest preshape) to `closed`; contact digits stop where
+  // their skin first touches the object, the others at `closed`, their
+  // resting flexion, unless they touch the object first.
+  JointAngles open = JointAngles::Zero();
+  JointAngles closed = JointAngles::Zero();
+  // Power grasps: after the first touch the distal joints (PIP, thumb IP)
+  // keep flexing until they touch too, so the digit wraps the object.
+  bool wrap = false;
+  // Per-action variability: SD of Gaussian perturbations of `open`, and of
+  // the flexion shared by all non-contact digits (one factor, as MCP and PIP
+  // flexion of neighbouring fingers are strongly correlated in people), plus
+  // independent per-angle scatter.
+  double open_sd_deg = 5;
+  double curl_sd_deg = 8;
+  double rest_sd_deg = 3;
+  bool MakesContact(Digit d) const;
 };
 
 // The built-in table. The first two are the paper's PG and WH.

@@ -46,6 +46,11 @@ class HandModel {
   const std::vector<int>& DigitTipVertices(Digit d) const { return tip_vertices_[int(d)]; }
   // Vertices skinned mostly to any segment of the digit (for collision).
   const std::vector<int>& DigitVertices(Digit d) const { return digit_vertices_[int(d)]; }
+  // Every vertex with any skin weight on a joint the digit's angles drive, so
+  // everything that moves when the digit closes (collision searches).
+  const std::vector<int>& DigitMovingVertices(Digit d) const { return moving_vertices_[int(d)]; }
+  // Vertices that move with no digit angle (palm and back of the hand).
+  const std::vector<int>& PalmVertices() const { return palm_vertices_; }
   // One vertex at the centre of the digit's pad (palmar side of the last
   // segment); grip aperture is measured between the thumb and index pads.
   int PadVertex(Digit d) const { return pad_vertex_[int(d)]; }
@@ -64,6 +69,7 @@ class HandModel {
   Eigen::Matrix<int, 4, Eigen::Dynamic> skin_joints_;
   Eigen::Matrix<float, 4, Eigen::Dynamic> skin_weights_;
   std::vector<int> tip_vertices_[kNumDigits], digit_vertices_[kNumDigits];
+  std::vector<int> moving_vertices_[kNumDigits], palm_vertices_;
   Eigen::Vector3f palm_center_, palm_normal_, finger_axis_;
   // How the glove angles drive one joint: R = Ry(abd_sign * a[abd]) *
   // Rx(-flex_scale * a[flex]) * Rz(roll_per_abd * a[abd]); -1 = unused.

@@ -83,6 +83,27 @@ void HandModel::FinishLoad() {
         digit_vertices_[d].push_back(v);
     }
   }
+  // Influence sets: which joints each digit's angles rotate (directly or
+  // through the chain below them).
+  std::vector<int> digit_of_joint(nj, -1);
+  for (int j = 0; j < nj; ++j)
+    for (int a = j; a >= 0; a = parents_[a]) {
+      const int f = drive_[a].flex >= 0 ? drive_[a].flex : drive_[a].abd;
+      if (f >= 0) digit_of_joint[j] = f < kIndexMcp ? 0 : 1 + (f - kIndexMcp) / 3;
+    }
+  for (int d = 0; d < kNumDigits; ++d) moving_vertices_[d].clear();
+  palm_vertices_.clear();
+  for (int v = 0; v < nv; ++v) {
+    bool any = false;
+    for (int d = 0; d < kNumDigits; ++d) {
+      bool moves = false;
+      for (int k = 0; k < 4; ++k) moves |= skin_weights_(k, v) > 0 && digit_of_joint[skin_joints_(k, v)] == d;
+      if (moves) moving_vertices_[d].push_back(v);
+      any |= moves;
+    }
+    if (!any) palm_vertices_.push_back(v);
+  }
+
   for (int d = 0; d < kNumDigits; ++d) {
     if (tip_vertices_[d].empty())
       Fail("hand model {}: no vertex is skinned mainly to {}", path_.string(), joint_names_[tip_joint[d]]);

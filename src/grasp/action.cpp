@@ -1,0 +1,143 @@
+// Reach-to-grasp actions: relaxed start -> widest aperture at 60-75% of the
+// movement -> contact posture, each phase a minimum-jerk profile, with the
+// scatter of repeated recordings of one person.
+#include "grasp/action.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "grasp/digit_angles.h"
+#include "grasp/sampling.h"
+#include "util/error.h"
+
+namespace grasptune {
+namespace {
+
+// Minimum-jerk position profile (Flash & Hogan): zero velocity and
+// acceleration at both ends.
+double MinJerk(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * u * (10 - 15 * u + 6 * u * u);
+}
+
+// A relaxed hand resting before the reach: fingers lightly curled, thumb
+// beside the index, so the grip aperture starts small.
+JointAngles RelaxedStart(std::mt19937_64& rng) {
+  JointAngles a;
+  const double curl = Normal(rng, 6);
+  a[kThumbCmcFlex] = 20 + Normal(rng, 4);
+  a[kThumbCmcAbd] = 8 + Normal(rng, 3);
+  a[kThumbMcp] = 10 + Normal(rng, 4);
+  a[kThumbIp] = 15 + Normal(rng, 5);
+  const double mcp[4] = {25, 30, 35, 40}, pip[4] = {30, 35, 40, 45};
+  for (int f = 0; f < 4; ++f) {
+    const int base = kIndexMcp + 3 * f;
+    a[base] = mcp[f] + curl + Normal(rng, 3);
+    a[base + 1] = pip[f] + curl + Normal(rng, 3);
+    a[base + 2] = Normal(rng, 2);
+  }
+  return ClampToLimits(a);
+}
+
+// Posture on the line from `closed` through `open` (lambda 1 = `open`, more
+// opens further) whose grip aperture is `target_mm`, if reachable.
+JointAngles OpenToAperture(const HandModel& hand, const JointAngles& closed, const JointAngles& open,
+                           double target_mm) {
+  auto at = [&](double l) { return ClampToLimits(closed + l * (open - closed)); };
+  double lo = 0, hi = 1;
+  while (GripApertureMm(hand, at(hi)) < target_mm && hi < 2) hi += 0.25;
+  if (GripApertureMm(hand, at(hi)) < target_mm) return at(hi);
+  for (int k = 0; k < 30; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (GripApertureMm(hand, at(mid)) < target_mm ? lo : hi) = mid;
+  }
+  return at(hi);
+}
+
+}  // namespace
+
+bool ActionOptions::IsValid(std::string* error) const {
+  std::string e;
+  if (frames < 3) e = "frames must be at least 3, got " + std::to_string(frames);
+  else if (!(sensor_noise_deg >= 0 && sensor_noise_deg <= 30))
+    e = "sensor_noise_deg must be in [0, 30], got " + std::to_string(sensor_noise_deg);
+  if (error) *error = e;
+  return e.empty();
+}
+
+GraspAction GenerateAction(const HandModel& hand, const GraspClass& grasp, const ActionOptions& options,
+                           std::mt19937_64& rng) {
+  std::string why;
+  if (!options.IsValid(&why)) Fail("action options: {}", why);
+  GraspAction act;
+
+  // Object and the hand's intent for this trial. Draw order is fixed: the
+  // same seed always gives the same action.
+  const double size_mm = Uniform(rng, grasp.min_size_mm, grasp.max_size_mm);
+  JointAngles open = grasp.open;
+  for (int i = 0; i < kNumAngles; ++i) open[i] += Normal(rng, grasp.open_sd_deg);
+  open = ClampToLimits(open);
+  JointAngles target = grasp.closed;
+  const double curl = Normal(rng, grasp.curl_sd_deg);
+  for (int d = 0; d < kNumDigits; ++d) {
+    const std::vector<int> idx = DigitAngleIndices(Digit(d));
+    if (grasp.MakesContact(Digit(d))) continue;
+    for (int i : idx) {
+      const bool flex = d == 0 ? i != kThumbCmcAbd : (i - kIndexMcp) % 3 != 2;
+      target[i] += (flex ? curl : 0) + Normal(rng, flex ? grasp.rest_sd_deg : grasp.rest_sd_deg / 2);
+    }
+  }
+  // Joints without a closing path (the LP index) hold their perturbed preshape.
+  for (int i = 0; i < kNumAngles; ++i)
+    if (grasp.closed[i] == grasp.open[i]) target[i] = open[i];
+  target = ClampToLimits(target);
+  act.object = PlaceObject(hand, grasp, open, size_mm * 1e-3, rng);
+  act.final_posture = CloseOnObject(hand, grasp, act.object, open, target);
+
+  // Trajectory: start, widest posture, contact.
+  JointAngles start = RelaxedStart(rng);
+  // Peak aperture grows with object size (about 0.8 mm per mm, Jeannerod).
+  // The hand always opens wider than where it starts and ends.
+  const double peak_mm = std::max({0.8 * size_mm + 40 + Normal(rng, 4), GripApertureMm(hand, start) + 12,
+                                   GripApertureMm(hand, act.final_posture) + 12});
+  const JointAngles widest = OpenToAperture(hand, act.final_posture, open, peak_mm);
+  // Where the preshape cannot open that far (the LP index stays curled), the
+  // start moves towards the contact posture so the aperture still rises first.
+  const double widest_mm = GripApertureMm(hand, widest);
+  const JointAngles relaxed = start;
+  for (double mu = 0.9; mu > 0 && GripApertureMm(hand, start) > widest_mm - 10; mu -= 0.1)
+    start = act.final_posture + mu * (relaxed - act.final_posture);
+  const double peak_t = Uniform(rng, 0.63, 0.71);
+  double digit_t[kNumDigits];
+  for (int d = 0; d < kNumDigits; ++d) {
+    // Thumb and index set the aperture and move closely together; the other
+    // fingers are looser in time.
+    const double jitter = d <= 1 ? std::clamp(Normal(rng, 0.008), -0.015, 0.015)
+                                 : std::clamp(Normal(rng, 0.03), -0.06, 0.06);
+    digit_t[d] = peak_t + jitter;
+  }
+
+  const int nf = options.frames;
+  act.frames.resize(nf);
+  std::vector<double> aperture(nf);
+  for (int k = 0; k < nf; ++k) {
+    const double t = double(k) / (nf - 1);
+    JointAngles a;
+    for (int d = 0; d < kNumDigits; ++d) {
+      const double tp = digit_t[d];
+      for (int i : DigitAngleIndices(Digit(d))) {
+        a[i] = t <= tp ? start[i] + (widest[i] - start[i]) * MinJerk(t / tp)
+                       : widest[i] + (act.final_posture[i] - widest[i]) * MinJerk((t - tp) / (1 - tp));
+      }
+    }
+    // Glove sensor noise, saturating at the calibrated range like a real glove.
+    for (int i = 0; i < kNumAngles; ++i) a[i] += Normal(rng, options.sensor_noise_deg);
+    act.frames[k] = ClampToLimits(a);
+    aperture[k] = GripApertureMm(hand, act.frames[k]);
+  }
+  act.peak_aperture_fraction =
+      double(std::max_element(aperture.begin(), aperture.end()) - aperture.begin()) / (nf - 1);
+  return act;
+}
+
+}  // namespace grasptune

@@ -1,0 +1,154 @@
+// Where each class's object sits relative to the hand, with the per-action
+// scatter of a person who never places the hand exactly the same way.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "grasp/action.h"
+#include "grasp/sampling.h"
+#include "util/error.h"
+
+namespace grasptune {
+namespace {
+
+constexpr double kMm = 1e-3;
+constexpr double kDeg = M_PI / 180;
+
+// Smallest signed distance of `ids` (posed at `a`) to `obj`.
+double Clearance(const HandModel& hand, const JointAngles& a, const std::vector<int>& ids, const GraspObject& obj) {
+  Eigen::Matrix3Xf p;
+  hand.PoseVertices(a, ids, p);
+  double d = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < p.cols(); ++i) d = std::min(d, obj.SignedDistance(p.col(i).cast<double>()));
+  return d;
+}
+
+// Slides the object from its centre (inside the hand) along `dir` until the
+// skin `ids` first clears it by `gap`: the object then rests against the
+// hand, on the side `dir` points to.
+void SlideToGap(const HandModel& hand, const JointAngles& a, const std::vector<int>& ids, const Eigen::Vector3d& dir,
+                double gap, GraspObject& obj) {
+  const Eigen::Vector3d c0 = obj.center;
+  auto clear_at = [&](double t) {
+    obj.center = c0 + t * dir;
+    return Clearance(hand, a, ids, obj) >= gap;
+  };
+  constexpr double kStep = 1e-3, kMax = 0.25;  // metres; the hand is far smaller
+  double lo = 0, hi = kStep;
+  while (!clear_at(hi)) {
+    lo = hi;
+    hi += kStep;
+    GT_CHECK(hi < kMax);
+  }
+  for (int k = 0; k < 30; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (clear_at(mid) ? hi : lo) = mid;
+  }
+  obj.center = c0 + hi * dir;
+}
+
+Eigen::Vector3d Rotated(const Eigen::Vector3d& v, const Eigen::Vector3d& about, double deg) {
+  return Eigen::AngleAxisd(deg * kDeg, about.normalized()) * v;
+}
+
+// All vertices except those skinned mainly to the thumb, which backs off by
+// itself if its preshape starts inside the object. (The web between thumb and
+// index moves with both and must stay clear.)
+std::vector<int> AllButThumb(const HandModel& hand) {
+  const std::vector<int>& thumb = hand.DigitVertices(Digit::kThumb);
+  std::vector<int> ids;
+  for (int v = 0; v < hand.bind_mesh().num_vertices(); ++v)
+    if (!std::binary_search(thumb.begin(), thumb.end(), v)) ids.push_back(v);
+  return ids;
+}
+
+std::vector<int> AllVertices(const HandModel& hand) {
+  std::vector<int> ids(hand.bind_mesh().num_vertices());
+  for (size_t i = 0; i < ids.size(); ++i) ids[i] = int(i);
+  return ids;
+}
+
+}  // namespace
+
+JointAngles ThumbTucked(const JointAngles& a) {
+  JointAngles t = a;
+  for (int i : {kThumbCmcFlex, kThumbCmcAbd, kThumbMcp, kThumbIp}) t[i] = AngleLimits()[i].lo;
+  return t;
+}
+
+GraspObject PlaceObject(const HandModel& hand, const GraspClass& grasp, const JointAngles& open, double diameter_m,
+                        std::mt19937_64& rng) {
+  GraspObject obj;
+  obj.shape = grasp.shape;
+  obj.radius = 0.5 * diameter_m;
+  obj.half_length = 0.5 * grasp.cylinder_length_mm * kMm;
+  const auto rest = hand.JointTransforms(JointAngles::Zero());
+  const Eigen::Vector3d n = hand.palm_normal().cast<double>();
+  const Eigen::Vector3d fingers = hand.finger_axis().cast<double>();
+  Eigen::Vector3d knuckles = Eigen::Vector3d::Zero();
+  for (const char* f : {"index", "middle", "ring", "pinky"})
+    knuckles += 0.25 * rest[hand.JointIndex(std::string(f) + "-finger-phalanx-proximal")].translation().cast<double>();
+  // Towards the thumb, in the palm plane.
+  const Eigen::Vector3d across = n.cross(fingers).dot(
+                                     (rest[hand.JointIndex("index-finger-phalanx-proximal")].translation() -
+                                      rest[hand.JointIndex("pinky-finger-phalanx-proximal")].translation())
+                                         .cast<double>()) > 0
+                                     ? n.cross(fingers)
+                                     : Eigen::Vector3d(-n.cross(fingers));
+
+  switch (grasp.placement) {
+    case Placement::kPalm: {
+      if (grasp.shape == ObjectShape::kSphere) {
+        // A ball on the palm normal at knuckle level.
+        obj.center = knuckles + Uniform(rng, -20, -5) * kMm * fingers + Uniform(rng, -6, 6) * kMm * across;
+      } else {
+        // A bar obliquely across the palm, along the main palm crease, which
+        // runs from the index knuckle towards the heel of the little finger.
+        const double u = Uniform(rng, 0.3, 0.55);
+        obj.center = (1 - u) * hand.palm_center().cast<double>() + u * knuckles + Uniform(rng, -5, 5) * kMm * across;
+        obj.axis = Rotated(across, n, Uniform(rng, 5, 20));
+        obj.axis = Rotated(obj.axis, fingers, Uniform(rng, -5, 5)).normalized();
+      }
+      const Eigen::Vector3d dir = Rotated(n, across, Uniform(rng, -4, 4));
+      // The object rests on the whole open hand, thenar included, with the
+      // thumb tucked into the palm plane (a thumb whose preshape then starts
+      // inside the object backs off towards that posture).
+      SlideToGap(hand, ThumbTucked(open), AllVertices(hand), dir, Uniform(rng, 0.5, 2.5) * kMm, obj);
+      break;
+    }
+    case Placement::kPads: {
+      // Where the pads meet on the class's nominal closing paths, which pass
+      // through the measured pad-to-pad pinch at s = 1 / 1.4.
+      const JointAngles ref = grasp.open + (grasp.closed - grasp.open) / 1.4;
+      const TriangleMesh m = hand.Pose(ref);
+      const int tv = hand.PadVertex(Digit::kThumb), iv = hand.PadVertex(Digit::kIndex);
+      const Eigen::Vector3d pinch = 0.5 * (m.positions.col(tv) + m.positions.col(iv)).cast<double>();
+      const Eigen::Vector3d u = (m.normals.col(tv) - m.normals.col(iv)).cast<double>().normalized();
+      // A pen lies across the fingers, roughly along the knuckle line.
+      Eigen::Vector3d axis = (across - across.dot(u) * u).normalized();
+      axis = Rotated(axis, u, Uniform(rng, -12, 12));
+      axis = Rotated(axis, u.cross(axis), Uniform(rng, -6, 6));
+      obj.axis = axis.normalized();
+      const Eigen::Vector3d side = u.cross(obj.axis);
+      obj.center = pinch + Uniform(rng, -2, 2) * kMm * u + Uniform(rng, -3, 3) * kMm * side +
+                   Uniform(rng, -6, 6) * kMm * obj.axis;
+      break;
+    }
+    case Placement::kIndexSide: {
+      // Against the radial (thumb) side of the index middle phalanx, lying
+      // across it from the nail side to the palm side.
+      const auto g = hand.JointTransforms(open);
+      const Eigen::Affine3d mid = g[hand.JointIndex("index-finger-phalanx-intermediate")].cast<double>();
+      const Eigen::Vector3d j3 = g[hand.JointIndex("index-finger-phalanx-distal")].translation().cast<double>();
+      const Eigen::Vector3d radial = -mid.linear().col(0);
+      const double along = Uniform(rng, 0.35, 0.65);
+      obj.axis = Rotated(mid.linear().col(1), radial, Uniform(rng, -12, 12)).normalized();
+      obj.center = mid.translation() + along * (j3 - mid.translation()) + Uniform(rng, -5, 5) * kMm * obj.axis;
+      SlideToGap(hand, open, AllButThumb(hand), radial, Uniform(rng, 0.2, 1.0) * kMm, obj);
+      break;
+    }
+  }
+  return obj;
+}
+
+}  // namespace grasptune
