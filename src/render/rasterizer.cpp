@@ -72,8 +72,17 @@ inline float Shade(const Triangle& t, float b1, float b2, float u, float v, floa
   const float ny = t.n0[1] + b1 * t.dn1[1] + b2 * t.dn2[1];
   const float nz = t.n0[2] + b1 * t.dn1[2] + b2 * t.dn2[2];
   const float len2 = (nx * nx + ny * ny + nz * nz) * (u * u + v * v + 1.f);
-  const float cosine = std::abs(nz - nx * u - ny * v) * InvSqrt(std::max(len2, 1e-30f));
-  return ambient + diffuse * std::min(cosine, 1.f);
+  // No clamps: |cos| <= 1 up to rounding, and Resolve saturates at 255.
+  const float cosine = std::abs(nz - nx * u - ny * v) * InvSqrt(len2 + 1e-30f);
+  return ambient + diffuse * cosine;
+}
+
+// pass ? a : b as bit operations: without AVX-512 masks, GCC only vectorises the
+// kernel when the selection is not a conditional.
+inline float Select(bool pass, float a, float b) {
+  const uint32_t mask = 0u - uint32_t(pass);
+  return std::bit_cast<float>((std::bit_cast<uint32_t>(a) & mask) |
+                              (std::bit_cast<uint32_t>(b) & ~mask));
 }
 
 // Small triangles (nearly all of a hand): branch-free rows in float, which
@@ -100,11 +109,16 @@ void DrawSmall(const Triangle& t, const Camera& cam, float ambient, float diffus
         const float w0 = w0r + a0 * fk, w1 = w1r + a1 * fk, w2 = w2r + a2 * fk;
         const float b1 = w1 * t.inv_area, b2 = w2 * t.inv_area;
         const float iz = t.z0 + b1 * t.dz1 + b2 * t.dz2;
-        const bool pass =
-            (k < n) & (w0 >= 0.f) & (w1 >= 0.f) & (w2 >= 0.f) & (iz > depth[k]);
+        // Integer tests on float bits (the edge values are exact integers,
+        // never -0; depths are >= 0, where bit order is value order): float
+        // comparisons may trap, and GCC keeps them out of SIMD without AVX-512.
+        const uint32_t signs =
+            std::bit_cast<uint32_t>(w0) | std::bit_cast<uint32_t>(w1) | std::bit_cast<uint32_t>(w2);
+        const bool pass = (k < n) & ((signs >> 31) == 0) &
+                          (std::bit_cast<int32_t>(iz) > std::bit_cast<int32_t>(depth[k]));
         const float s = Shade(t, b1, b2, u0 + fk * inv_focal, v, ambient, diffuse);
-        depth[k] = pass ? iz : depth[k];
-        shade[k] = pass ? s : shade[k];
+        depth[k] = Select(pass, iz, depth[k]);
+        shade[k] = Select(pass, s, shade[k]);
       }
     }
   }
