@@ -110,10 +110,12 @@ GraspObject PlaceObject(const HandModel& hand, const GraspClass& grasp, const Jo
         obj.axis = Rotated(obj.axis, fingers, Uniform(rng, -5, 5)).normalized();
       }
       const Eigen::Vector3d dir = Rotated(n, across, Uniform(rng, -4, 4));
-      // The object rests on the whole open hand, thenar included, with the
-      // thumb tucked into the palm plane (a thumb whose preshape then starts
-      // inside the object backs off towards that posture).
-      SlideToGap(hand, ThumbTucked(open), AllVertices(hand), dir, Uniform(rng, 0.5, 2.5) * kMm, obj);
+      // The object rests on the whole open hand, thenar included. A ball
+      // also clears the abducted thumb, which then closes over it; a bar
+      // reaches past the hand, so it rests on the hand with the thumb tucked
+      // into the palm plane, and a thumb preshape inside it backs off to that.
+      const JointAngles against = grasp.shape == ObjectShape::kSphere ? open : ThumbTucked(open);
+      SlideToGap(hand, against, AllVertices(hand), dir, Uniform(rng, 0.5, 2.5) * kMm, obj);
       break;
     }
     case Placement::kPads: {
