@@ -27,7 +27,8 @@ find_package(Threads REQUIRED)
 add_library(grasptune_warnings INTERFACE)
 target_compile_options(grasptune_warnings INTERFACE -Wall -Wextra)
 if(GRASPTUNE_NATIVE)
-  target_compile_options(grasptune_warnings INTERFACE -march=native)
+  # For every target alike: Eigen's alignment must agree across all objects.
+  add_compile_options(-march=native)
 endif()
 
 configure_file(src/util/version.h.in ${CMAKE_BINARY_DIR}/generated/util/version.h @ONLY)
