@@ -32,6 +32,8 @@ struct GenerateSummary {
   long frames = 0;
   int actions = 0;
   double seconds = 0;
+  double action_seconds = 0;  // drawing the actions (closing on objects)
+  double render_seconds = 0;  // posing and rendering every frame
   double frames_per_second() const { return seconds > 0 ? frames / seconds : 0; }
   std::string BriefReport() const;
 };
@@ -39,5 +41,9 @@ struct GenerateSummary {
 // `progress(done, total)` is called as frames complete (may be null).
 Dataset GenerateDataset(const GenerateOptions& options, GenerateSummary* summary = nullptr,
                         const std::function<void(long, long)>& progress = nullptr);
+
+// The seed of action `action_index` of class `class_name`: a mix of the three,
+// so a class's actions are the same whichever other classes are generated.
+uint64_t ActionSeed(uint64_t seed, const std::string& class_name, int action_index);
 
 }  // namespace grasptune

@@ -1,0 +1,144 @@
+#include "dataset/generator.h"
+
+#include <omp.h>
+
+#include <atomic>
+#include <exception>
+#include <mutex>
+
+#include "grasp/grasp_class.h"
+#include "hand/hand_model.h"
+#include "util/error.h"
+#include "util/progress.h"
+#include "util/version.h"
+
+namespace grasptune {
+
+namespace {
+
+uint64_t SplitMix64(uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+// Runs body(i) for i in [0, n) on `threads` threads; the first exception
+// thrown by any iteration is rethrown after the loop (an exception must not
+// escape an OpenMP region).
+template <typename Body>
+void ParallelFor(long n, int threads, const Body& body) {
+  std::exception_ptr first;
+  std::mutex mu;
+  std::atomic<bool> failed{false};
+#pragma omp parallel for schedule(dynamic) num_threads(threads)
+  for (long i = 0; i < n; ++i) {
+    if (failed) continue;
+    try {
+      body(i);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mu);
+      if (!first) first = std::current_exception();
+      failed = true;
+    }
+  }
+  if (first) std::rethrow_exception(first);
+}
+
+}  // namespace
+
+uint64_t ActionSeed(uint64_t seed, const std::string& class_name, int action_index) {
+  uint64_t h = SplitMix64(seed);
+  for (unsigned char c : class_name) h = SplitMix64(h ^ c);
+  return SplitMix64(h ^ (uint64_t(action_index) << 1 | 1));
+}
+
+Dataset GenerateDataset(const GenerateOptions& options, GenerateSummary* summary,
+                        const std::function<void(long, long)>& progress) {
+  std::string why;
+  if (!options.IsValid(&why)) Fail("generate: {}", why);
+  Stopwatch total_clock;
+  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  const HandModel hand = options.hand_path.empty() ? HandModel::LoadDefault()
+                                                   : HandModel::Load(options.hand_path);
+  const Renderer renderer(hand, options.render);
+
+  std::vector<View> views;
+  for (double az : options.azimuths_deg)
+    for (double el : options.elevations_deg) views.push_back({az, el});
+  const long num_classes = long(options.classes.size()), per_class = options.actions;
+  const long num_actions = num_classes * per_class, num_views = long(views.size());
+  const long num_frames = options.action.frames;
+  const long total = num_actions * num_views * num_frames;
+
+  // Phase 1: draw every action from its own seed (independent of threads).
+  Stopwatch action_clock;
+  std::vector<GraspAction> actions(num_actions);
+  std::vector<TriangleMesh> objects(options.render_object ? num_actions : 0);
+  ParallelFor(num_actions, threads, [&](long a) {
+    const std::string& name = options.classes[a / per_class];
+    std::mt19937_64 rng(ActionSeed(options.seed, name, int(a % per_class)));
+    actions[a] = GenerateAction(hand, FindGraspClass(name), options.action, rng);
+    GT_CHECK(long(actions[a].frames.size()) == num_frames);
+    if (options.render_object) objects[a] = actions[a].object.Tessellate();
+  });
+  const double action_seconds = action_clock.Seconds();
+
+  Dataset d;
+  d.width = options.render.width;
+  d.height = options.render.height;
+  d.class_names = options.classes;
+  for (const auto& n : AngleNames()) d.joint_names.emplace_back(n);
+  d.generator_options_json = options.ToJson();
+  d.seed = options.seed;
+  d.version = kVersion;
+  d.images.resize(size_t(total) * d.pixels_per_image());
+  d.joints.resize(size_t(total) * kNumAngles);
+  d.grasp_class.resize(total);
+  d.action.resize(total);
+  d.frame.resize(total);
+  d.view_azimuth_deg.resize(total);
+  d.view_elevation_deg.resize(total);
+
+  // Phase 2: pose each frame once and render it from every view, into the slot
+  // fixed by the file order (class, action, view, frame).
+  Stopwatch render_clock;
+  std::atomic<long> done{0};
+  std::mutex progress_mu;
+  ParallelFor(num_actions * num_frames, threads, [&](long job) {
+    thread_local TriangleMesh mesh;
+    const long a = job / num_frames, f = job % num_frames;
+    const JointAngles& angles = actions[a].frames[f];
+    hand.PoseInto(angles, mesh);
+    const TriangleMesh* object = options.render_object ? &objects[a] : nullptr;
+    for (long v = 0; v < num_views; ++v) {
+      const size_t slot = size_t((a * num_views + v) * num_frames + f);
+      GrayImage image = renderer.Render(mesh, views[v], object);
+      GT_CHECK(image.width == d.width && image.height == d.height);
+      std::copy(image.pixels.begin(), image.pixels.end(),
+                d.images.begin() + slot * d.pixels_per_image());
+      for (int k = 0; k < kNumAngles; ++k) d.joints[slot * kNumAngles + k] = float(angles[k]);
+      d.grasp_class[slot] = int32_t(a / per_class);
+      d.action[slot] = int32_t(a % per_class);
+      d.frame[slot] = int32_t(f);
+      d.view_azimuth_deg[slot] = float(views[v].azimuth_deg);
+      d.view_elevation_deg[slot] = float(views[v].elevation_deg);
+    }
+    done += num_views;
+    if (progress) {
+      std::lock_guard<std::mutex> lock(progress_mu);  // callers need not be thread-safe
+      progress(done.load(), total);
+    }
+  });
+
+  if (summary) {
+    summary->frames = total;
+    summary->actions = int(num_actions);
+    summary->action_seconds = action_seconds;
+    summary->render_seconds = render_clock.Seconds();
+    summary->seconds = total_clock.Seconds();
+  }
+  return d;
+}
+
+}  // namespace grasptune

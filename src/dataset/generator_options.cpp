@@ -1,0 +1,81 @@
+#include <cmath>
+#include <set>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "dataset/generator.h"
+#include "grasp/grasp_class.h"
+
+namespace grasptune {
+
+namespace {
+std::string KnownClasses() {
+  std::string out;
+  for (const auto& c : GraspClasses()) out += (out.empty() ? "" : ", ") + c.name;
+  return out;
+}
+}  // namespace
+
+bool GenerateOptions::IsValid(std::string* error) const {
+  auto fail = [&](std::string message) {
+    if (error) *error = std::move(message);
+    return false;
+  };
+  if (classes.empty()) return fail("no grasp classes given (known: " + KnownClasses() + ")");
+  std::set<std::string> seen;
+  for (const auto& name : classes) {
+    bool known = false;
+    for (const auto& c : GraspClasses()) known = known || c.name == name;
+    if (!known)
+      return fail(fmt::format("unknown grasp class '{}' (known: {})", name, KnownClasses()));
+    if (!seen.insert(name).second) return fail(fmt::format("grasp class '{}' given twice", name));
+  }
+  if (azimuths_deg.empty()) return fail("no view azimuths given (empty view range)");
+  if (elevations_deg.empty()) return fail("no view elevations given (empty range)");
+  for (double a : azimuths_deg)
+    if (!(std::isfinite(a) && a >= -180 && a <= 180))
+      return fail(fmt::format("view azimuth {} deg: must be in [-180, 180]", a));
+  for (double e : elevations_deg)
+    if (!(std::isfinite(e) && e >= -89 && e <= 89))
+      return fail(fmt::format("view elevation {} deg: must be in [-89, 89]", e));
+  if (actions < 1 || actions > 100000)
+    return fail(fmt::format("actions per class {}: must be 1..100000", actions));
+  std::string why;
+  if (!action.IsValid(&why)) return fail(why);
+  if (!render.IsValid(&why)) return fail(why);
+  if (threads < 0) return fail(fmt::format("threads {}: must be 0 (all cores) or more", threads));
+  // The whole set is held in memory before it is written.
+  const double bytes = double(classes.size()) * actions * action.frames * azimuths_deg.size() *
+                       elevations_deg.size() * render.width * render.height;
+  if (bytes > 32e9)
+    return fail(fmt::format("the data set would hold {:.1f} GB of images (limit 32 GB)", bytes / 1e9));
+  return true;
+}
+
+std::string GenerateOptions::ToJson() const {
+  // Everything that changes the data, nothing that does not (threads).
+  nlohmann::json j;
+  j["classes"] = classes;
+  j["azimuths_deg"] = azimuths_deg;
+  j["elevations_deg"] = elevations_deg;
+  j["actions"] = actions;
+  j["frames"] = action.frames;
+  j["sensor_noise_deg"] = action.sensor_noise_deg;
+  j["render"] = {{"width", render.width},          {"height", render.height},
+                 {"fov_deg", render.fov_deg},      {"distance_m", render.distance_m},
+                 {"supersample", render.supersample}, {"ambient", render.ambient}};
+  j["render_object"] = render_object;
+  j["seed"] = seed;
+  j["hand"] = hand_path.empty() ? std::string("default") : hand_path;
+  return j.dump();
+}
+
+std::string GenerateSummary::BriefReport() const {
+  return fmt::format("{} frames ({} actions) in {:.2f} s: {:.0f} frames/s (actions {:.2f} s, "
+                     "posing and rendering {:.2f} s)",
+                     frames, actions, seconds, frames_per_second(), action_seconds,
+                     render_seconds);
+}
+
+}  // namespace grasptune
