@@ -147,6 +147,21 @@ TEST(HandRender, UprightWellFramedAndThumbOnTheThumbSide) {
   EXPECT_GT(r.CameraFor({-60, 0}).Depth(pad(Digit::kThumb)), c.Depth(pad(Digit::kThumb)) + 0.02f);
 }
 
+TEST(HandRender, BackFaceCullingIsInvisibleOnTheClosedHand) {
+  // Culling is only a speed-up if the skinned mesh is closed and wound
+  // outwards: then every back face is hidden behind a front face anyway.
+  RenderOptions two_sided;
+  two_sided.cull_backfaces = false;
+  Renderer culled(Hand(), RenderOptions{}), full(Hand(), two_sided);
+  for (const JointAngles& a : {JointAngles(JointAngles::Zero()), Fist()}) {
+    TriangleMesh mesh = Hand().Pose(a);
+    for (double az : {-80.0, 0.0, 40.0}) {
+      GrayImage x = culled.Render(mesh, {az, 20}), y = full.Render(mesh, {az, 20});
+      EXPECT_LT(Compare(x, y).mean_abs, 0.05) << "az " << az;
+    }
+  }
+}
+
 TEST(HandRender, CameraIsFixedPerViewWhateverThePose) {
   // The camera comes from the rest hand: posing must not re-centre it, so an
   // unmoved part (the forearm stub) renders identically.
