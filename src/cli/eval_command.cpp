@@ -1,9 +1,72 @@
+// grasptune eval: the paper's metrics of a trained model on the test actions
+// stored in it.
+#include <cstdio>
+
+#include <fmt/format.h>
+
 #include "cli/cli.h"
+#include "experiments/bank_builder.h"
+#include "experiments/results_files.h"
+#include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/version.h"
 
 namespace grasptune {
-// Placeholder until the eval command lands; replaced by its real implementation.
-void AddEvalCommand(CLI::App& app) {
-  app.add_subcommand("eval", "(not built yet)")->callback([] { Fail("'eval' is not available in this build yet"); });
+namespace {
+
+struct EvalArgs {
+  std::string model, data, views, json, csv, paper;
+  double soft = 0;
+  int threads = 0;
+};
+
+void RunEval(const EvalArgs& a) {
+  if (!a.json.empty()) CheckWritable(a.json, "JSON output");
+  if (!a.csv.empty()) CheckWritable(a.csv, "CSV output");
+  ModuleBank bank = ModuleBank::Load(a.model);
+  Dataset data = ReadDataset(a.data);
+  const std::vector<std::string> classes = BankClasses(bank);
+  const std::vector<double> views = a.views.empty() ? BankViews(bank) : ParseRange(a.views, "--views");
+  EstimateOptions options;
+  options.threads = a.threads;
+  if (a.soft > 0) {
+    options.soft_combination = true;
+    options.temperature = a.soft;
+  }
+  Evaluation ev = EvaluateBank(bank, data, a.data, classes, views, options);
+  std::printf("%s", FormatComparisonTable(a.paper.empty() ? "eval" : a.paper, ev.groups).c_str());
+  std::printf("eval: %zu test frames in %.2f s\n", ev.predictions.size(), ev.seconds);
+  if (!a.json.empty()) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const auto& g : ev.groups) rows.push_back(GroupToJson(a.paper, g));
+    nlohmann::json j = {{"version", kVersion}, {"model", a.model},   {"data", a.data},
+                        {"rows", rows},        {"confusion", ConfusionToJson(ev.confusion)},
+                        {"soft_temperature", a.soft > 0 ? nlohmann::json(a.soft) : nlohmann::json(nullptr)}};
+    WriteFileAtomic(a.json, j.dump(2) + "\n");
+    std::printf("eval: wrote %s\n", a.json.c_str());
+  }
+  if (!a.csv.empty()) {
+    WritePredictionsCsv(a.csv, ev.predictions);
+    std::printf("eval: wrote %s\n", a.csv.c_str());
+  }
 }
+
+}  // namespace
+
+void AddEvalCommand(CLI::App& app) {
+  auto a = std::make_shared<EvalArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "eval", "Evaluate a model on the test actions recorded in it: RMS, E_NORM, E_SEL per (class, view),\n"
+              "per-joint errors and the selection confusion matrix.");
+  cmd->add_option("model", a->model, "Model file from 'grasptune train'")->required();
+  cmd->add_option("data", a->data, "Data set (HDF5) holding the test actions")->required();
+  cmd->add_option("--views", a->views, "Test view azimuths (default: the model's module views)");
+  cmd->add_option("--json", a->json, "Write metrics as JSON");
+  cmd->add_option("--csv", a->csv, "Write per-frame predictions as CSV");
+  cmd->add_option("--paper", a->paper, "Print the paper's figures of this experiment beside ours (DA-TEST, DV-TEST-1, DV-TEST-2)");
+  cmd->add_option("--soft", a->soft, "Soft combination of all modules with this temperature (0: off, the paper's rule)");
+  cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)");
+  cmd->callback([a] { RunEval(*a); });
+}
+
 }  // namespace grasptune

@@ -1,9 +1,88 @@
+// grasptune train: one module bank (FE + a module per class and view) from a
+// data set, with the paper's model selection, saved as one model file.
+#include <cstdio>
+
 #include "cli/cli.h"
+#include "dataset/dataset.h"
+#include "experiments/bank_builder.h"
+#include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/progress.h"
 
 namespace grasptune {
-// Placeholder until the train command lands; replaced by its real implementation.
-void AddTrainCommand(CLI::App& app) {
-  app.add_subcommand("train", "(not built yet)")->callback([] { Fail("'train' is not available in this build yet"); });
+namespace {
+
+struct TrainArgs {
+  std::string data, output, classes = "PG,WH", views = "0", split = "5/5/10";
+  double elevation = 0;
+  uint64_t seed = 1;
+  int components = 30, threads = 0;
+  int mdn_iterations = -1, mlp_iterations = -1;
+  bool quick = false, quiet = false;
+};
+
+void RunTrain(const TrainArgs& a) {
+  BankSpec spec;
+  spec.classes = SplitList(a.classes);
+  spec.views = ParseRange(a.views, "--views");
+  spec.elevation = a.elevation;
+  spec.split = ParseSplit(a.split, "--split");
+  spec.seed = a.seed;
+  spec.components = a.components;
+  spec.train.threads = a.threads;
+  if (a.quick) {
+    spec.train.mdn_hidden = {9};
+    spec.train.mdn_kernels = {4};
+    spec.train.mlp_hidden = {9};
+  }
+  if (a.mdn_iterations > 0) spec.train.mdn.optimizer_options.max_iterations = a.mdn_iterations;
+  if (a.mlp_iterations > 0) spec.train.mlp.optimizer_options.max_iterations = a.mlp_iterations;
+  std::string why;
+  if (!spec.IsValid(&why)) Fail("train: {}", why);
+  CheckWritable(a.output, "model file");
+
+  Stopwatch clock;
+  Dataset data = ReadDataset(a.data);
+  const long jobs = long(spec.classes.size() * spec.views.size()) *
+                    long(spec.train.mdn_hidden.size() * spec.train.mdn_kernels.size() + spec.train.mlp_hidden.size());
+  ProgressBar bar("train", jobs, !a.quiet);
+  long shown = 0;
+  BuildSummary summary;
+  ModuleBank bank = BuildBank(data, a.data, spec, &summary, [&](long done, long) {
+    bar.Tick(done - shown);
+    shown = done;
+  });
+  bar.Finish();
+  bank.Save(a.output);
+  for (const auto& line : summary.train.module_reports) std::printf("train: %s\n", line.c_str());
+  std::printf("train: %s\n", summary.BriefReport().c_str());
+  std::printf("train: wrote %s (%d modules, split %s, seed %llu) in %.1f s\n", a.output.c_str(), bank.num_modules(),
+              spec.split.ToString().c_str(), static_cast<unsigned long long>(spec.seed), clock.Seconds());
 }
+
+}  // namespace
+
+void AddTrainCommand(CLI::App& app) {
+  auto a = std::make_shared<TrainArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "train",
+      "Train the action-tuned module bank: PCA features fitted on the training frames, then per\n"
+      "(class, view) an inverse MDN (grid H in {5,7,9} x K in {3..10}, highest validation likelihood)\n"
+      "and a forward MLP (L in {5,7,9}, RProp, lowest validation error). Splits by action.");
+  cmd->add_option("data", a->data, "Data set (HDF5, from 'grasptune generate')")->required();
+  cmd->add_option("-o,--output", a->output, "Model file to write")->required();
+  cmd->add_option("--classes", a->classes, "Grasp classes, comma separated")->capture_default_str();
+  cmd->add_option("--views", a->views, "Module view azimuths: start:step:stop or a comma list")->capture_default_str();
+  cmd->add_option("--elevation", a->elevation, "View elevation of the modules (degrees)")->capture_default_str();
+  cmd->add_option("--split", a->split, "Actions per class for training/validation/test")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "Seed of the split, the PCA and every training job")->capture_default_str();
+  cmd->add_option("--components", a->components, "Number of PCA features D")->capture_default_str();
+  cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
+  cmd->add_option("--mdn-iterations", a->mdn_iterations, "Cap on SCG iterations per MDN (default 300)");
+  cmd->add_option("--mlp-iterations", a->mlp_iterations, "Cap on RProp iterations per forward MLP (default 500)");
+  cmd->add_flag("--quick", a->quick, "One grid point per network (H=9, K=4, L=9): for smoke tests");
+  cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
+  cmd->callback([a] { RunTrain(*a); });
+}
+
 }  // namespace grasptune

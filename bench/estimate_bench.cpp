@@ -1,0 +1,86 @@
+// BM_Estimate: estimation throughput of the paper's largest bank, 18 modules
+// (2 classes x 9 views; MDN H=9, K=10; forward L=9; D=30) on 135x98 8-bit
+// images. Weights are random: the cost does not depend on their values.
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "bank/module_bank.h"
+#include "features/pca.h"
+
+namespace grasptune {
+namespace {
+
+constexpr int kWidth = 98, kHeight = 135, kPixels = kWidth * kHeight, kDims = 30;
+
+std::vector<uint8_t> RandomImages(size_t n, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<uint8_t> v(n * kPixels);
+  for (auto& p : v) p = uint8_t(rng() >> 56);
+  return v;
+}
+
+const ModuleBank& Bank() {
+  static const ModuleBank bank = [] {
+    std::mt19937_64 rng(1);
+    std::normal_distribution<double> g(0, 1);
+    auto pca = std::make_unique<Pca>(kDims);
+    std::vector<uint8_t> fit = RandomImages(64, 2);
+    RowMatrixXf f(64, kPixels);
+    for (size_t i = 0; i < fit.size(); ++i) f.data()[i] = fit[i] / 255.0f;
+    pca->Fit(f, rng);
+    std::vector<Module> modules;
+    for (const char* cls : {"PG", "WH"})
+      for (int view = -80; view <= 80; view += 20) {
+        Module m;
+        m.key = {cls, double(view), 0};
+        m.inverse = Mdn(kDims, 9, 10, kNumAngles);
+        m.inverse.parameters() = Eigen::VectorXd::NullaryExpr(m.inverse.num_parameters(), [&] { return 0.3 * g(rng); });
+        m.inverse.input_standardizer().Fit(Eigen::MatrixXd::NullaryExpr(20, kDims, [&] { return g(rng); }));
+        m.inverse.target_standardizer().Fit(Eigen::MatrixXd::NullaryExpr(20, kNumAngles, [&] { return 30 * g(rng); }));
+        m.forward = Mlp({kNumAngles, 9, kDims});
+        m.forward.InitRandom(rng);
+        m.forward.input_standardizer().Fit(Eigen::MatrixXd::NullaryExpr(20, kNumAngles, [&] { return 30 * g(rng); }));
+        m.forward.target_standardizer().Fit(Eigen::MatrixXd::NullaryExpr(20, kDims, [&] { return g(rng); }));
+        modules.push_back(std::move(m));
+      }
+    return ModuleBank(std::move(pca), std::move(modules));
+  }();
+  return bank;
+}
+
+// A batch of images per call, parallel over image blocks (arg: batch size).
+void BM_Estimate_Batched(benchmark::State& state) {
+  const ModuleBank& bank = Bank();
+  const size_t n = size_t(state.range(0));
+  std::vector<uint8_t> images = RandomImages(n, 3);
+  EstimateOptions o;
+  o.threads = 2;
+  Estimates out;
+  for (auto _ : state) {
+    bank.EstimateInto(images.data(), n, o, &out);
+    benchmark::DoNotOptimize(out.angles.data());
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(n));
+}
+BENCHMARK(BM_Estimate_Batched)->Arg(1024)->Arg(8192)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// One image per call; with ->Threads(2) two callers share the machine.
+void BM_Estimate_Single(benchmark::State& state) {
+  const ModuleBank& bank = Bank();
+  constexpr size_t kDistinct = 64;
+  std::vector<uint8_t> images = RandomImages(kDistinct, 4 + state.thread_index());
+  EstimateOptions o;
+  o.threads = 1;
+  Estimates out;
+  size_t i = 0;
+  for (auto _ : state) {
+    bank.EstimateInto(images.data() + (i++ % kDistinct) * kPixels, 1, o, &out);
+    benchmark::DoNotOptimize(out.angles.data());
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()));
+}
+BENCHMARK(BM_Estimate_Single)->Threads(1)->Threads(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace grasptune

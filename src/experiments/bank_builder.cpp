@@ -1,0 +1,250 @@
+#include "experiments/bank_builder.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "features/pca.h"
+#include "bank/seeds.h"
+#include "util/error.h"
+#include "util/progress.h"
+
+namespace grasptune {
+
+bool BankSpec::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& e) {
+    if (error) *error = e;
+    return false;
+  };
+  if (classes.empty()) return fail("no grasp classes");
+  if (views.empty()) return fail("no views");
+  if (components < 1) return fail("the number of features must be positive");
+  std::string why;
+  if (!split.IsValid(&why)) return fail(why);
+  if (!train.IsValid(&why)) return fail(why);
+  return true;
+}
+
+std::string BuildSummary::BriefReport() const {
+  return fmt::format("features: PCA on {} images in {:.1f} s; {}; total {:.1f} s", fe_images, fe_seconds,
+                     train.BriefReport(), seconds);
+}
+
+std::vector<size_t> SelectFrames(const Dataset& data, const std::string& cls, double azimuth, double elevation,
+                                 const std::vector<int>& actions) {
+  auto it = std::find(data.class_names.begin(), data.class_names.end(), cls);
+  if (it == data.class_names.end()) return {};
+  const int c = int(it - data.class_names.begin());
+  std::vector<size_t> rows;
+  for (size_t i = 0; i < data.size(); ++i)
+    if (data.grasp_class[i] == c && SameView(data.view_azimuth_deg[i], azimuth) &&
+        SameView(data.view_elevation_deg[i], elevation) &&
+        std::binary_search(actions.begin(), actions.end(), data.action[i]))
+      rows.push_back(i);
+  return rows;
+}
+
+std::vector<uint8_t> GatherImages(const Dataset& data, const std::vector<size_t>& rows) {
+  const size_t p = data.pixels_per_image();
+  std::vector<uint8_t> out(rows.size() * p);
+  for (size_t r = 0; r < rows.size(); ++r) std::copy_n(data.image(rows[r]), p, out.data() + r * p);
+  return out;
+}
+
+namespace {
+
+std::map<std::string, int> ActionsPerClass(const Dataset& data, const std::vector<std::string>& classes,
+                                           const std::string& source) {
+  std::map<std::string, int> count;
+  for (const auto& cls : classes) {
+    auto it = std::find(data.class_names.begin(), data.class_names.end(), cls);
+    if (it == data.class_names.end())
+      Fail("data set '{}' has no grasp class '{}' (it has {})", source, cls, fmt::join(data.class_names, ", "));
+    const int c = int(it - data.class_names.begin());
+    std::set<int> actions;
+    for (size_t i = 0; i < data.size(); ++i)
+      if (data.grasp_class[i] == c) actions.insert(data.action[i]);
+    // Actions are numbered 0..n-1 within a class; a gap would make the split
+    // pick actions that do not exist.
+    if (actions.empty() || *actions.rbegin() != int(actions.size()) - 1)
+      Fail("data set '{}': actions of class '{}' are not numbered 0..n-1", source, cls);
+    count[cls] = int(actions.size());
+  }
+  return count;
+}
+
+Eigen::MatrixXd AnglesOf(const Dataset& data, const std::vector<size_t>& rows) {
+  Eigen::MatrixXd t(rows.size(), kNumAngles);
+  for (size_t r = 0; r < rows.size(); ++r) t.row(r) = data.angles(rows[r]).transpose();
+  return t;
+}
+
+// A throw-away bank around the fitted extractor, so that training features
+// come from exactly the code path that estimation uses.
+RowMatrixF FeaturesOf(const ImageProjector& projector, const Dataset& data, const std::vector<size_t>& rows) {
+  std::vector<uint8_t> images = GatherImages(data, rows);
+  RowMatrixF f(rows.size(), projector.dims());
+  std::vector<float> scratch;
+  constexpr size_t kChunk = 64;
+  for (size_t r = 0; r < rows.size(); r += kChunk) {
+    const int n = int(std::min(kChunk, rows.size() - r));
+    projector.Project(images.data() + r * data.pixels_per_image(), n, f.data() + r * f.cols(), scratch);
+  }
+  return f;
+}
+
+}  // namespace
+
+ModuleBank BuildBank(const Dataset& data, const std::string& source, const BankSpec& spec, BuildSummary* summary,
+                     const std::function<void(long, long)>& progress) {
+  std::string why;
+  if (!spec.IsValid(&why)) Fail("train: {}", why);
+  Stopwatch clock;
+  const ActionSplit split = MakeSplit(ActionsPerClass(data, spec.classes, source), spec.split, spec.seed);
+
+  struct Part {
+    ModuleKey key;
+    std::vector<size_t> train, val;
+  };
+  std::vector<Part> parts;
+  std::vector<size_t> fe_rows;
+  for (const auto& cls : spec.classes)
+    for (double view : spec.views) {
+      Part p{{cls, view, spec.elevation},
+             SelectFrames(data, cls, view, spec.elevation, split.train.at(cls)),
+             SelectFrames(data, cls, view, spec.elevation, split.validation.at(cls))};
+      if (p.train.empty() || p.val.empty())
+        Fail("data set '{}' has no frames of class {} at view azimuth {:g}, elevation {:g}", source, cls, view,
+             spec.elevation);
+      fe_rows.insert(fe_rows.end(), p.train.begin(), p.train.end());
+      parts.push_back(std::move(p));
+    }
+
+  // FE: PCA on the training images of every module, pixels scaled to [0, 1].
+  Stopwatch fe_clock;
+  auto pca = std::make_unique<Pca>(spec.components);
+  {
+    const size_t pix = data.pixels_per_image();
+    RowMatrixXf images(fe_rows.size(), pix);
+    for (size_t r = 0; r < fe_rows.size(); ++r) {
+      const uint8_t* src = data.image(fe_rows[r]);
+      for (size_t k = 0; k < pix; ++k) images(r, k) = src[k] * (1.0f / 255.0f);
+    }
+    std::mt19937_64 rng(DeriveSeed(spec.seed, "pca"));
+    pca->Fit(images, rng);
+  }
+  const double fe_seconds = fe_clock.Seconds();
+  const ImageProjector projector(*pca);
+
+  std::vector<ModuleData> module_data;
+  for (const auto& p : parts) {
+    ModuleData d;
+    d.key = p.key;
+    d.x_train = FeaturesOf(projector, data, p.train).cast<double>();
+    d.t_train = AnglesOf(data, p.train);
+    d.x_val = FeaturesOf(projector, data, p.val).cast<double>();
+    d.t_val = AnglesOf(data, p.val);
+    module_data.push_back(std::move(d));
+  }
+  BankTrainOptions train = spec.train;
+  train.seed = spec.seed;
+  BankTrainSummary train_summary;
+  std::vector<Module> modules = TrainModules(module_data, train, &train_summary, progress);
+
+  nlohmann::json dataset_options;
+  try {
+    dataset_options = nlohmann::json::parse(data.generator_options_json);
+  } catch (const nlohmann::json::exception&) {
+    dataset_options = data.generator_options_json;  // keep it verbatim
+  }
+  nlohmann::json info = {{"classes", spec.classes},
+                         {"views", spec.views},
+                         {"elevation", spec.elevation},
+                         {"components", spec.components},
+                         {"seed", spec.seed},
+                         {"split", split.ToJson()},
+                         {"train_options", train.ToJson()},
+                         {"image_width", data.width},
+                         {"image_height", data.height},
+                         {"dataset", {{"source", source},
+                                      {"seed", data.seed},
+                                      {"version", data.version},
+                                      {"generator_options", dataset_options}}}};
+  ModuleBank bank(std::move(pca), std::move(modules), std::move(info));
+  if (summary) {
+    summary->fe_images = int(fe_rows.size());
+    summary->fe_seconds = fe_seconds;
+    summary->train = train_summary;
+    summary->seconds = clock.Seconds();
+  }
+  return bank;
+}
+
+ActionSplit BankSplit(const ModuleBank& bank, const std::string& source) {
+  if (!bank.info().contains("split")) Fail("model '{}' records no action split (was it built by 'grasptune train'?)", source);
+  return ActionSplit::FromJson(bank.info()["split"], source);
+}
+
+std::vector<std::string> BankClasses(const ModuleBank& bank) {
+  std::vector<std::string> out;
+  for (const auto& m : bank.modules())
+    if (std::find(out.begin(), out.end(), m.key.grasp_class) == out.end()) out.push_back(m.key.grasp_class);
+  return out;
+}
+
+std::vector<double> BankViews(const ModuleBank& bank) {
+  std::vector<double> out;
+  for (const auto& m : bank.modules())
+    if (std::none_of(out.begin(), out.end(), [&](double v) { return SameView(v, m.key.azimuth_deg); }))
+      out.push_back(m.key.azimuth_deg);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+Evaluation EvaluateBank(const ModuleBank& bank, const Dataset& data, const std::string& source,
+                        const std::vector<std::string>& classes, const std::vector<double>& views,
+                        const EstimateOptions& options) {
+  Stopwatch clock;
+  if (int(data.pixels_per_image()) != bank.pixels())
+    Fail("data set '{}' has {}x{} images ({} pixels), the model was trained on {} pixels", source, data.width,
+         data.height, data.pixels_per_image(), bank.pixels());
+  const ActionSplit split = BankSplit(bank, source);
+  const double elevation = bank.modules().front().key.elevation_deg;
+  Evaluation ev;
+  for (const auto& cls : classes) {
+    auto it = split.test.find(cls);
+    if (it == split.test.end()) Fail("the model has no test actions for class '{}'", cls);
+    for (double v : views) {
+      std::vector<size_t> rows = SelectFrames(data, cls, v, elevation, it->second);
+      ev.rows.insert(ev.rows.end(), rows.begin(), rows.end());
+    }
+  }
+  if (ev.rows.empty()) Fail("data set '{}' has no test frames for the model's classes and views", source);
+  std::sort(ev.rows.begin(), ev.rows.end());
+  std::vector<uint8_t> images = GatherImages(data, ev.rows);
+  Estimates e = bank.Estimate(images.data(), ev.rows.size(), options);
+  for (size_t r = 0; r < ev.rows.size(); ++r) {
+    const size_t i = ev.rows[r];
+    const Module& sel = bank.modules()[e.selected[r]];
+    Prediction p;
+    p.action = data.action[i];
+    p.frame = data.frame[i];
+    p.true_class = data.class_names[data.grasp_class[i]];
+    p.true_view = data.view_azimuth_deg[i];
+    p.selected_class = sel.key.grasp_class;
+    p.selected_view = sel.key.azimuth_deg;
+    p.truth = data.angles(i);
+    p.estimate = e.angles.row(r).transpose().cast<double>();
+    ev.predictions.push_back(std::move(p));
+  }
+  ev.groups = ComputeMetrics(ev.predictions, [&](const std::string& c, double v) {
+    return bank.FindModule(ModuleKey{c, v, elevation}) >= 0;
+  });
+  ev.confusion = SelectionConfusion(ev.predictions);
+  ev.seconds = clock.Seconds();
+  return ev;
+}
+
+}  // namespace grasptune

@@ -1,0 +1,70 @@
+#pragma once
+// From a data set to a trained ModuleBank and back to test predictions: the
+// steps shared by `grasptune train`, `grasptune eval` and the experiments.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "bank/bank_training.h"
+#include "bank/module_bank.h"
+#include "dataset/dataset.h"
+#include "experiments/metrics.h"
+#include "experiments/split.h"
+
+namespace grasptune {
+
+struct BankSpec {
+  std::vector<std::string> classes{"PG", "WH"};
+  std::vector<double> views{0};  // azimuths of the modules, degrees
+  double elevation = 0;
+  SplitOptions split;
+  uint64_t seed = 1;       // split, PCA and every training job derive from it
+  int components = 30;     // D
+  BankTrainOptions train;  // its seed is replaced by `seed`
+  bool IsValid(std::string* error) const;
+};
+
+struct BuildSummary {
+  int fe_images = 0;
+  double fe_seconds = 0;
+  BankTrainSummary train;
+  double seconds = 0;
+  std::string BriefReport() const;
+};
+
+// Splits the data set's actions (per class, by the seed), fits the PCA on the
+// training frames of every module, trains one module per (class, view) on its
+// own training frames with validation on its validation frames. The bank's
+// info() records the spec, the split and the data set's generator options.
+// Throws Error naming `source` when the data set lacks a class or a view.
+ModuleBank BuildBank(const Dataset& data, const std::string& source, const BankSpec& spec,
+                     BuildSummary* summary = nullptr, const std::function<void(long, long)>& progress = nullptr);
+
+// The split stored in a bank built by BuildBank.
+ActionSplit BankSplit(const ModuleBank& bank, const std::string& source);
+std::vector<std::string> BankClasses(const ModuleBank& bank);
+std::vector<double> BankViews(const ModuleBank& bank);  // distinct module azimuths, ascending
+
+struct Evaluation {
+  std::vector<Prediction> predictions;  // one per test frame, in data set order
+  std::vector<size_t> rows;             // data set row of each prediction
+  std::vector<GroupMetrics> groups;     // per (class, view), E_SEL where the bank has that module
+  ConfusionMatrix confusion;
+  double seconds = 0;
+};
+
+// Estimates every test frame (by the bank's split) of `classes` seen from
+// `views` and computes the paper's metrics. Throws Error naming `source` when
+// no frame matches.
+Evaluation EvaluateBank(const ModuleBank& bank, const Dataset& data, const std::string& source,
+                        const std::vector<std::string>& classes, const std::vector<double>& views,
+                        const EstimateOptions& options = {});
+
+// Frames (data set rows) of class `cls` seen from (azimuth, elevation) whose
+// action is in `actions` (sorted).
+std::vector<size_t> SelectFrames(const Dataset& data, const std::string& cls, double azimuth, double elevation,
+                                 const std::vector<int>& actions);
+// Copies the images of `rows` into one contiguous buffer.
+std::vector<uint8_t> GatherImages(const Dataset& data, const std::vector<size_t>& rows);
+
+}  // namespace grasptune

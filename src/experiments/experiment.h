@@ -1,0 +1,46 @@
+#pragma once
+// The paper's experiments: which modules a bank has and which frames it is
+// tested on. Each experiment fits its own FE on its own training images and
+// trains its own modules.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "experiments/bank_builder.h"
+
+namespace grasptune {
+
+struct ExperimentSpec {
+  std::string name;
+  std::vector<std::string> classes;
+  std::vector<double> module_views;  // one module per class and view
+  std::vector<double> test_views;
+  bool esel_applies = true;  // false when tested on views without a module
+};
+
+// DA-TEST (view 0, PG and WH, 2 modules); DV-TEST-1 (PG, 9 views -80..80, 9
+// modules); DV-TEST-2 (PG, modules at 0, +-40, +-80, tested on +-20, +-60).
+std::vector<ExperimentSpec> PaperExperiments();
+
+struct ExperimentOptions {
+  SplitOptions split;
+  uint64_t seed = 1;
+  int components = 30;
+  BankTrainOptions train;
+  EstimateOptions estimate;
+};
+
+struct ExperimentResult {
+  ExperimentSpec spec;
+  BuildSummary build;
+  std::vector<std::string> module_reports;
+  Evaluation eval;
+  double seconds = 0;
+};
+
+// `bank_out` (may be null) receives the trained bank, e.g. for report pictures.
+ExperimentResult RunExperiment(const Dataset& data, const std::string& source, const ExperimentSpec& spec,
+                               const ExperimentOptions& options, ModuleBank* bank_out = nullptr,
+                               const std::function<void(long, long)>& progress = nullptr);
+
+}  // namespace grasptune
