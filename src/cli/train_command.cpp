@@ -13,11 +13,11 @@ namespace grasptune {
 namespace {
 
 struct TrainArgs {
-  std::string data, output, classes = "PG,WH", views = "0", split = "5/5/10";
+  std::string data, output, classes = "PG,WH", views = "0", split = "5/5/10", mdn_hidden, mdn_kernels, mlp_hidden, mdn_optimizer;
   double elevation = 0;
   uint64_t seed = 1;
   int components = 30, threads = 0;
-  int mdn_iterations = -1, mlp_iterations = -1;
+  int mdn_iterations = -1, mlp_iterations = -1, mdn_patience = -1, mlp_patience = -1;
   bool quick = false, quiet = false;
 };
 
@@ -37,6 +37,17 @@ void RunTrain(const TrainArgs& a) {
   }
   if (a.mdn_iterations > 0) spec.train.mdn.optimizer_options.max_iterations = a.mdn_iterations;
   if (a.mlp_iterations > 0) spec.train.mlp.optimizer_options.max_iterations = a.mlp_iterations;
+  auto ints = [](const std::string& text, const std::string& option) {
+    std::vector<int> v;
+    for (double d : ParseRange(text, option)) v.push_back(int(d));
+    return v;
+  };
+  if (!a.mdn_hidden.empty()) spec.train.mdn_hidden = ints(a.mdn_hidden, "--mdn-hidden");
+  if (!a.mdn_kernels.empty()) spec.train.mdn_kernels = ints(a.mdn_kernels, "--mdn-kernels");
+  if (!a.mlp_hidden.empty()) spec.train.mlp_hidden = ints(a.mlp_hidden, "--mlp-hidden");
+  if (!a.mdn_optimizer.empty()) spec.train.mdn.optimizer = StringToOptimizerType(a.mdn_optimizer);
+  if (a.mdn_patience >= 0) spec.train.mdn.optimizer_options.patience = a.mdn_patience;
+  if (a.mlp_patience >= 0) spec.train.mlp.optimizer_options.patience = a.mlp_patience;
   std::string why;
   if (!spec.IsValid(&why)) Fail("train: {}", why);
   CheckWritable(a.output, "model file");
@@ -80,6 +91,12 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--mdn-iterations", a->mdn_iterations, "Cap on SCG iterations per MDN (default 300)");
   cmd->add_option("--mlp-iterations", a->mlp_iterations, "Cap on RProp iterations per forward MLP (default 500)");
+  cmd->add_option("--mdn-patience", a->mdn_patience, "Early-stopping patience of the MDNs (iterations; 0: off)");
+  cmd->add_option("--mlp-patience", a->mlp_patience, "Early-stopping patience of the forward MLPs (0: off)");
+  cmd->add_option("--mdn-hidden", a->mdn_hidden, "MDN hidden-unit grid (default 5,7,9)");
+  cmd->add_option("--mdn-kernels", a->mdn_kernels, "MDN kernel grid (default 3:1:10)");
+  cmd->add_option("--mlp-hidden", a->mlp_hidden, "Forward MLP hidden-unit grid (default 5,7,9)");
+  cmd->add_option("--mdn-optimizer", a->mdn_optimizer, "MDN optimizer: scg (default), rprop or adam");
   cmd->add_flag("--quick", a->quick, "One grid point per network (H=9, K=4, L=9): for smoke tests");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
   cmd->callback([a] { RunTrain(*a); });
