@@ -1,9 +1,102 @@
+// grasptune generate: the synthetic data set as an HDF5 file.
+#include <cstdio>
+
 #include "cli/cli.h"
+#include "dataset/generator.h"
+#include "grasp/grasp_class.h"
+#include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/progress.h"
 
 namespace grasptune {
-// Placeholder until the generate command lands; replaced by its real implementation.
-void AddGenerateCommand(CLI::App& app) {
-  app.add_subcommand("generate", "(not built yet)")->callback([] { Fail("'generate' is not available in this build yet"); });
+
+namespace {
+
+struct GenerateArgs {
+  std::string classes = "PG,WH";
+  std::string views = "-80:20:80";
+  std::string elevations = "0";
+  std::string size = "98x135";
+  std::string output;
+  bool quiet = false;
+};
+
+std::string ClassHelp() {
+  std::string out = "Grasp classes, comma separated. Known:";
+  for (const auto& c : GraspClasses()) out += "\n  " + c.name + ": " + c.description;
+  return out;
 }
+
+void RunGenerate(const GenerateArgs& args, GenerateOptions options) {
+  // Everything is checked before the (long) generation starts.
+  options.classes = SplitList(args.classes);
+  options.azimuths_deg = ParseRange(args.views, "--views");
+  options.elevations_deg = ParseRange(args.elevations, "--elevations");
+  std::tie(options.render.width, options.render.height) = ParseSize(args.size, "--size");
+  std::string why;
+  if (!options.IsValid(&why)) Fail("generate: {}", why);
+  CheckWritable(args.output, "output file");
+
+  const long total = long(options.classes.size()) * options.actions * options.action.frames *
+                     long(options.azimuths_deg.size() * options.elevations_deg.size());
+  ProgressBar bar("generate", total, !args.quiet);
+  long shown = 0;
+  GenerateSummary summary;
+  Dataset data = GenerateDataset(options, &summary, [&](long done, long) {
+    bar.Tick(done - shown);
+    shown = done;
+  });
+  bar.Finish();
+  Stopwatch write_clock;
+  WriteDataset(args.output, data);
+  const double write_seconds = write_clock.Seconds();
+  const double seconds = summary.seconds + write_seconds;
+  std::printf("generate: %s\n", summary.BriefReport().c_str());
+  std::printf("generate: wrote %s: %ld frames in %.2f s (writing %.2f s), %.0f frames/s\n",
+              args.output.c_str(), summary.frames, seconds, write_seconds,
+              seconds > 0 ? summary.frames / seconds : 0.0);
+}
+
+}  // namespace
+
+void AddGenerateCommand(CLI::App& app) {
+  auto args = std::make_shared<GenerateArgs>();
+  auto options = std::make_shared<GenerateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "generate",
+      "Generate the synthetic data set: for each grasp class, --actions reach-to-grasp actions\n"
+      "of --frames frames, each rendered from every (azimuth, elevation) view, written as HDF5.\n"
+      "Frame order: class, action, view (azimuth, then elevation), frame.");
+  // A later repetition of an option overrides an earlier one (handy in scripts).
+  cmd->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  cmd->add_option("--classes", args->classes, ClassHelp())->capture_default_str();
+  cmd->add_option("--views", args->views,
+                  "View azimuths in degrees: start:step:stop (inclusive) or a comma list; 0 faces "
+                  "the palm, positive towards the thumb")
+      ->capture_default_str();
+  cmd->add_option("--elevations", args->elevations,
+                  "View elevations in degrees (same syntax as --views)")
+      ->capture_default_str();
+  cmd->add_option("--actions", options->actions, "Actions per class")->capture_default_str();
+  cmd->add_option("--frames", options->action.frames, "Frames per action")->capture_default_str();
+  cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+  cmd->add_option("--seed", options->seed, "Random seed (same seed, same data)")
+      ->capture_default_str();
+  cmd->add_option("--hand", options->hand_path,
+                  "Skinned glTF hand with WebXR joint names (default: data/hand/right.glb)");
+  cmd->add_option("--threads", options->threads, "Worker threads (0: all cores)")
+      ->capture_default_str();
+  cmd->add_option("--noise-deg", options->action.sensor_noise_deg,
+                  "Gaussian sensor noise added to every recorded angle (degrees)")
+      ->capture_default_str();
+  cmd->add_option("--supersample", options->render.supersample,
+                  "Anti-aliasing samples per pixel per axis")
+      ->capture_default_str();
+  cmd->add_flag("--render-object", options->render_object,
+                "Render the grasped object too (off: the hand alone, as in the paper)");
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");
+  cmd->add_option("-o,--output", args->output, "Output HDF5 file")->required();
+  cmd->callback([args, options] { RunGenerate(*args, *options); });
+}
+
 }  // namespace grasptune

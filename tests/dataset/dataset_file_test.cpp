@@ -256,5 +256,15 @@ TEST(DatasetFile, WriteFailureMidwayLeavesNoTemporary) {
     EXPECT_EQ(entry.path().filename(), "out.h5") << "left behind: " << entry.path();
 }
 
+// Removes the scratch directory when all tests are done.
+class CleanUp : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(TempDir(), ec);
+  }
+};
+const auto* const kCleanUp = ::testing::AddGlobalTestEnvironment(new CleanUp);
+
 }  // namespace
 }  // namespace grasptune

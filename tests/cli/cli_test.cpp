@@ -1,0 +1,130 @@
+// The generate / preview / stats commands end to end, in process.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "cli/cli.h"
+#include "dataset/dataset.h"
+#include "util/atomic_file.h"
+#include "util/image.h"
+
+namespace grasptune {
+namespace {
+namespace fs = std::filesystem;
+
+int RunArgs(std::vector<std::string> args) {
+  args.insert(args.begin(), "grasptune");
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  return RunCli(int(argv.size()), argv.data());
+}
+
+fs::path Dir() {
+  fs::path d = fs::temp_directory_path() / ("gt_cli_test_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+const std::vector<std::string> kSmall = {"--classes", "PG,WH", "--views=-40,40", "--actions", "2",
+                                         "--frames", "8", "--size", "24x33", "--supersample", "1",
+                                         "-q"};
+
+std::vector<std::string> Generate(const fs::path& out, std::vector<std::string> extra = {}) {
+  std::vector<std::string> args{"generate", "-o", out.string()};
+  args.insert(args.end(), kSmall.begin(), kSmall.end());
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+// Generates one small set shared by the tests that only read it.
+const fs::path& SharedSet() {
+  static const fs::path path = [] {
+    fs::path p = Dir() / "shared.h5";
+    EXPECT_EQ(RunArgs(Generate(p)), 0);
+    return p;
+  }();
+  return path;
+}
+
+TEST(GenerateCommand, WritesTheRequestedSet) {
+  const Dataset d = ReadDataset(SharedSet());
+  EXPECT_EQ(d.size(), 2u * 2 * 2 * 8);
+  EXPECT_EQ(d.width, 24);
+  EXPECT_EQ(d.height, 33);
+  EXPECT_EQ(d.class_names, (std::vector<std::string>{"PG", "WH"}));
+  EXPECT_EQ(nlohmann::json::parse(d.generator_options_json)["frames"], 8);
+}
+
+TEST(GenerateCommand, ThreadCountDoesNotChangeTheFile) {
+  fs::path a = Dir() / "t1.h5", b = Dir() / "t2.h5";
+  ASSERT_EQ(RunArgs(Generate(a, {"--threads", "1"})), 0);
+  ASSERT_EQ(RunArgs(Generate(b, {"--threads", "2"})), 0);
+  EXPECT_EQ(ReadFile(a, "a"), ReadFile(b, "b"));
+}
+
+TEST(GenerateCommand, BadInputFailsBeforeWorkAndLeavesNoFile) {
+  const fs::path out = Dir() / "bad.h5";
+  EXPECT_EQ(RunArgs(Generate(out, {"--classes", "PG,NOPE"})), 1);
+  EXPECT_EQ(RunArgs(Generate(out, {"--views=10:5:0"})), 1);
+  EXPECT_EQ(RunArgs(Generate(out, {"--views=a,b"})), 1);
+  EXPECT_EQ(RunArgs(Generate(out, {"--size", "98by135"})), 1);
+  EXPECT_EQ(RunArgs(Generate(out, {"--actions", "0"})), 1);
+  EXPECT_EQ(RunArgs(Generate(out, {"--hand", "/nonexistent/hand.glb"})), 1);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(RunArgs(Generate("/nonexistent_dir/x.h5")), 1);
+  EXPECT_FALSE(fs::exists("/nonexistent_dir"));
+  for (const auto& e : fs::directory_iterator(Dir()))
+    EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+TEST(PreviewCommand, WritesALabelledSheet) {
+  const fs::path png = Dir() / "sheet.png";
+  ASSERT_EQ(RunArgs({"preview", SharedSet().string(), "-o", png.string(), "--actions", "2",
+                 "--frames", "3"}),
+            0);
+  const GrayImage sheet = ReadPngGray(png);
+  // 2 classes x 2 actions rows of 33 px and 2 views x 3 frames of 24 px, plus labels.
+  EXPECT_GT(sheet.width, 6 * 24);
+  EXPECT_GT(sheet.height, 4 * 33);
+  EXPECT_LT(sheet.height, 4 * 33 + 100);
+}
+
+TEST(PreviewCommand, BadInputIsAnError) {
+  const fs::path png = Dir() / "none.png";
+  EXPECT_EQ(RunArgs({"preview", "/nonexistent/x.h5", "-o", png.string()}), 1);
+  EXPECT_EQ(RunArgs({"preview", SharedSet().string(), "-o", png.string(), "--frames", "0"}), 1);
+  EXPECT_FALSE(fs::exists(png));
+}
+
+TEST(StatsCommand, WritesJson) {
+  const fs::path json = Dir() / "stats.json";
+  ASSERT_EQ(RunArgs({"stats", SharedSet().string(), "--json", json.string()}), 0);
+  auto j = nlohmann::json::parse(ReadFile(json, "stats"));
+  EXPECT_EQ(j["overall"]["actions"], 4);
+  EXPECT_EQ(j["classes"].size(), 2u);
+  const double share = j["overall"]["pc12_share"];
+  EXPECT_GT(share, 0);
+  EXPECT_LE(share, 1 + 1e-12);
+}
+
+TEST(StatsCommand, BadInputIsAnError) {
+  const fs::path junk = Dir() / "junk.h5";
+  WriteFileAtomic(junk, "not hdf5");
+  EXPECT_EQ(RunArgs({"stats", junk.string()}), 1);
+  EXPECT_EQ(RunArgs({"stats", "/nonexistent/x.h5"}), 1);
+}
+
+// Removes the scratch directory when all tests are done.
+class CleanUp : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(Dir(), ec);
+  }
+};
+const auto* const kCleanUp = ::testing::AddGlobalTestEnvironment(new CleanUp);
+
+}  // namespace
+}  // namespace grasptune
