@@ -26,6 +26,16 @@ find_package(Threads REQUIRED)
 
 add_library(grasptune_warnings INTERFACE)
 target_compile_options(grasptune_warnings INTERFACE -Wall -Wextra)
+# GCC 12 reports false positives from its own headers once Eigen is inlined
+# with AVX-512 (GCC bug 105593: '__Y' may be used uninitialized in
+# avx512fintrin.h) and from std::string copies (bug 105651, -Wrestrict). They
+# are fixed in GCC 13; silence only these, only for GCC 12 and older.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(grasptune_warnings INTERFACE -Wno-maybe-uninitialized -Wno-restrict)
+  # The same bug as a definite '__Y is used uninitialized' in Eigen's exp().
+  set_source_files_properties(src/nn/mdn_core.cpp src/nn/mdn_loss.cpp
+                              PROPERTIES COMPILE_OPTIONS -Wno-uninitialized)
+endif()
 if(GRASPTUNE_NATIVE)
   # For every target alike: Eigen's alignment must agree across all objects.
   add_compile_options(-march=native)

@@ -79,8 +79,9 @@ TEST(Optimizer, EarlyStoppingKeepsTheBestValidationPoint) {
   best = std::min(best, val.Evaluate(Eigen::VectorXd::Zero(4)));
   EXPECT_DOUBLE_EQ(s.best_validation_loss, best);
   EXPECT_DOUBLE_EQ(val.Evaluate(w), best);
-  if (s.termination == Termination::kEarlyStopping)
+  if (s.termination == Termination::kEarlyStopping) {
     EXPECT_EQ(s.iterations - s.best_iteration, o.patience);
+  }
 }
 
 TEST(Optimizer, CallbackCanStop) {
