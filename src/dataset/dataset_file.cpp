@@ -108,7 +108,7 @@ Dataset ReadDataset(const fs::path& path) {
   d.frame.resize(n);
   d.view_azimuth_deg.resize(n);
   d.view_elevation_deg.resize(n);
-  h5::ReadArray(f, "images", H5T_NATIVE_UINT8, d.images.data(), name);
+  h5::ReadImages(f, "images", d.images.data(), name);
   h5::ReadArray(f, "joints", H5T_NATIVE_FLOAT, d.joints.data(), name);
   h5::ReadArray(f, "grasp_class", H5T_NATIVE_INT32, d.grasp_class.data(), name);
   h5::ReadArray(f, "view_azimuth_deg", H5T_NATIVE_FLOAT, d.view_azimuth_deg.data(), name);

@@ -192,6 +192,86 @@ void ReadArray(hid_t file, const std::string& name, hid_t mem_type, void* out,
               "read dataset '" + name + "' (damaged file?)", path);
 }
 
+namespace {
+// Chunk edge along the first axis when `ds` is [n, h, w] in whole-image
+// chunks compressed by deflate alone; 0 otherwise.
+hsize_t DeflatedImageChunk(hid_t ds, const std::vector<hsize_t>& dims) {
+  Handle dcpl(H5Dget_create_plist(ds), H5Pclose);
+  if (!dcpl.valid() || H5Pget_layout(dcpl.get()) != H5D_CHUNKED) return 0;
+  hsize_t chunk[3] = {0, 0, 0};
+  if (H5Pget_chunk(dcpl.get(), 3, chunk) != 3 || chunk[1] != dims[1] || chunk[2] != dims[2])
+    return 0;
+  if (H5Pget_nfilters(dcpl.get()) != 1) return 0;
+  unsigned flags = 0, config = 0;
+  size_t nvalues = 0;
+  const H5Z_filter_t id =
+      H5Pget_filter2(dcpl.get(), 0, &flags, &nvalues, nullptr, 0, nullptr, &config);
+  return id == H5Z_FILTER_DEFLATE ? chunk[0] : 0;
+}
+}  // namespace
+
+void ReadImages(hid_t file, const std::string& name, uint8_t* out, const std::string& path) {
+  const std::vector<hsize_t> dims = Dims(file, name, path);
+  Handle ds = Check(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose,
+                    "open dataset '" + name + "'", path);
+  Handle type = Check(H5Dget_type(ds.get()), H5Tclose, "read the type of '" + name + "'", path);
+  const bool plain_bytes = H5Tget_class(type.get()) == H5T_INTEGER && H5Tget_size(type.get()) == 1;
+  const hsize_t chunk_images = dims.size() == 3 && plain_bytes ? DeflatedImageChunk(ds.get(), dims) : 0;
+  if (chunk_images == 0) {
+    ds.Reset();
+    ReadArray(file, name, H5T_NATIVE_UINT8, out, path);
+    return;
+  }
+  const size_t image_bytes = size_t(dims[1]) * dims[2], chunk_bytes = image_bytes * chunk_images;
+  const size_t total_bytes = size_t(dims[0]) * image_bytes;
+  const long num_chunks = long((dims[0] + chunk_images - 1) / chunk_images);
+  const long batch = 64;
+  std::vector<std::vector<Bytef>> raw(batch);
+  std::vector<uint32_t> masks(batch);
+  std::atomic<bool> failed{false};
+  for (long first = 0; first < num_chunks; first += batch) {
+    const long last = std::min(num_chunks, first + batch);
+    for (long c = first; c < last; ++c) {  // file reads stay sequential
+      const hsize_t offset[3] = {hsize_t(c) * chunk_images, 0, 0};
+      hsize_t stored = 0;
+      if (H5Dget_chunk_storage_size(ds.get(), offset, &stored) < 0) stored = 0;
+      auto& buf = raw[c - first];
+      buf.resize(stored);
+      masks[c - first] = 0;
+      if (stored > 0 &&
+          H5Dread_chunk(ds.get(), H5P_DEFAULT, offset, &masks[c - first], buf.data()) < 0)
+        Fail("data set file '{}': cannot read dataset '{}' (damaged file?)", path, name);
+    }
+#pragma omp parallel for schedule(dynamic)
+    for (long c = first; c < last; ++c) {
+      const size_t begin = size_t(c) * chunk_bytes;
+      const size_t have = std::min(chunk_bytes, total_bytes - begin);
+      const auto& buf = raw[c - first];
+      if (buf.empty()) {  // never written: HDF5 would return the fill value 0
+        std::fill(out + begin, out + begin + have, uint8_t(0));
+        continue;
+      }
+      if (masks[c - first] & 1) {  // deflate was skipped for this chunk
+        if (buf.size() < have) failed = true;
+        else std::copy(buf.begin(), buf.begin() + have, out + begin);
+        continue;
+      }
+      std::vector<Bytef> tail;
+      Bytef* dest = out + begin;
+      if (have < chunk_bytes) {  // the edge chunk is stored full size
+        tail.resize(chunk_bytes);
+        dest = tail.data();
+      }
+      uLongf len = chunk_bytes;
+      if (uncompress(dest, &len, buf.data(), buf.size()) != Z_OK || len != chunk_bytes)
+        failed = true;
+      else if (!tail.empty())
+        std::copy(tail.begin(), tail.begin() + have, out + begin);
+    }
+    if (failed) Fail("data set file '{}': dataset '{}' is damaged (bad compressed chunk)", path, name);
+  }
+}
+
 bool HasAttribute(hid_t obj, const std::string& name) {
   return H5Aexists(obj, name.c_str()) > 0;
 }

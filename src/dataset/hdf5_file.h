@@ -70,6 +70,10 @@ std::vector<hsize_t> Dims(hid_t file, const std::string& name, const std::string
 // Reads the whole dataset converted to `mem_type` into `out` (sized by caller).
 void ReadArray(hid_t file, const std::string& name, hid_t mem_type, void* out,
                const std::string& path);
+// Reads uint8 images [n, h, w] into `out` (n*h*w bytes). Chunks stored with
+// deflate alone are inflated on several threads; any other layout goes
+// through HDF5's own (single-threaded) pipeline.
+void ReadImages(hid_t file, const std::string& name, uint8_t* out, const std::string& path);
 bool HasAttribute(hid_t obj, const std::string& name);
 std::string ReadStringAttribute(hid_t obj, const std::string& name, const std::string& path);
 std::vector<std::string> ReadStringArrayAttribute(hid_t obj, const std::string& name,

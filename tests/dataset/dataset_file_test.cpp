@@ -152,6 +152,51 @@ TEST(DatasetFile, H5pyReadsTheLayout) {
   fs::remove(py);
 }
 
+// Files written by other tools: contiguous images, gzip with a partial edge
+// chunk, and gzip+shuffle (HDF5's own pipeline).
+TEST(DatasetFile, ReadsFilesFromH5py) {
+  if (!HavePythonH5py()) GTEST_SKIP() << "/usr/bin/python3 with h5py not available";
+  const std::vector<std::string> layouts = {"", "chunks=(3, 5, 4), compression='gzip'",
+                                            "chunks=(2, 5, 4), compression='gzip', shuffle=True"};
+  for (const auto& layout : layouts) {
+    fs::path path = TempDir() / "foreign.h5";
+    const std::string kw = layout.empty() ? "" : ", " + layout;
+    ASSERT_EQ(RunPython("f = h5py.File('" + path.string() + "', 'w'); n = 7; "
+                        "f.create_dataset('images', data=(np.arange(n * 20) % 251).astype(np.uint8)"
+                        ".reshape(n, 5, 4)" + kw + "); "
+                        "f['joints'] = np.ones((n, 16), np.float32); "
+                        "f['grasp_class'] = np.zeros(n, np.int32); "
+                        "f['action'] = np.zeros(n, np.int32); "
+                        "f['frame'] = np.arange(n, dtype=np.int32); "
+                        "f['view_azimuth_deg'] = np.zeros(n, np.float32); "
+                        "f['view_elevation_deg'] = np.zeros(n, np.float32); "
+                        "f.attrs['class_names'] = ['PG']; "
+                        "f.attrs['joint_names'] = ['j%d' % i for i in range(16)]"),
+              0);
+    const Dataset d = ReadDataset(path);
+    ASSERT_EQ(d.size(), 7u) << layout;
+    ASSERT_EQ(d.width, 4);
+    ASSERT_EQ(d.height, 5);
+    for (size_t i = 0; i < d.images.size(); ++i)
+      ASSERT_EQ(d.images[i], i % 251) << layout << " byte " << i;
+    EXPECT_EQ(d.class_names, std::vector<std::string>{"PG"});
+    fs::remove(path);
+  }
+}
+
+TEST(DatasetFile, DamagedCompressedChunkIsAnError) {
+  Dataset d = MakeDataset(130, 16, 16, 13);
+  fs::path path = TempDir() / "damaged.h5";
+  WriteDataset(path, d);
+  // Flip bytes in the middle of the file, where the image chunks lie.
+  std::string bytes = ReadFile(path, "file");
+  for (size_t i = bytes.size() / 3; i < bytes.size() / 3 + 64; ++i) bytes[i] = char(~bytes[i]);
+  std::ofstream(path, std::ios::binary) << bytes;
+  std::string e = ErrorOf([&] { ReadDataset(path); });
+  EXPECT_NE(e.find(path.string()), std::string::npos) << e;
+  fs::remove(path);
+}
+
 TEST(DatasetFile, MissingFileIsNamed) {
   std::string e = ErrorOf([] { ReadDataset("/nonexistent/x.h5"); });
   EXPECT_NE(e.find("/nonexistent/x.h5"), std::string::npos) << e;
