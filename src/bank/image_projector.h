@@ -1,22 +1,37 @@
 #pragma once
 // 8-bit images -> feature vectors, the hot path of estimation (about 90% of
 // the work). For PCA the pixel scale 1/255 and the mean are folded into the
-// basis, x = (B/255) p - B m, so a block of images is one float GEMM straight
-// from the converted bytes; other extractors go through their Transform().
+// basis, x = (B/255) p - B m. With AVX512-VNNI that is an exact int16 x int16
+// integer product of a quantised basis (bank/projection_kernel.h); without
+// it, one float product per image straight from the converted bytes. Other
+// extractors go through their Transform(). Either way an image's features
+// depend only on that image: the same bytes batched, alone, on any thread.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "bank/compiled_module.h"
+#include "bank/projection_kernel.h"
 #include "features/feature_extractor.h"
 
 namespace grasptune {
 
+enum class ProjectionKernel {
+  kAuto,     // integer when the CPU has AVX512-VNNI, else float
+  kFloat,    // plain float products (the portable path)
+  kInteger,  // quantised int16 basis; falls back to float when unavailable
+};
+std::string ProjectionKernelToString(ProjectionKernel k);
+
 class ImageProjector {
  public:
   ImageProjector() = default;
-  explicit ImageProjector(const FeatureExtractor& fe);  // fe must outlive this
+  // fe must outlive this.
+  explicit ImageProjector(const FeatureExtractor& fe, ProjectionKernel kernel = ProjectionKernel::kAuto);
   int pixels() const { return pixels_; }
   int dims() const { return dims_; }
+  // The kernel actually used (kFloat or kInteger); kFloat for non-PCA extractors.
+  ProjectionKernel kernel() const { return kernel_; }
   // images: n * pixels bytes; features: n x dims row-major. `scratch` is
   // reused between calls (one per thread).
   void Project(const uint8_t* images, int n, float* features, std::vector<float>& scratch) const;
@@ -25,8 +40,10 @@ class ImageProjector {
   const FeatureExtractor* fe_ = nullptr;
   int pixels_ = 0, dims_ = 0;
   bool folded_ = false;
+  ProjectionKernel kernel_ = ProjectionKernel::kFloat;
   RowMatrixF basis_t_;           // P x D: B^T / 255
   Eigen::RowVectorXf offset_;    // D: B m
+  QuantizedBasis quantized_;     // when kernel_ == kInteger
 };
 
 }  // namespace grasptune

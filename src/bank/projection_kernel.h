@@ -1,0 +1,50 @@
+#pragma once
+// The PCA projection x = B (p / 255 - m) of 8-bit images in integers: the
+// basis is quantised to int16 with one scale per component, the pixels are
+// widened to int16, and AVX512-VNNI's vpdpwssd does 32 multiply-adds per
+// instruction into int32 accumulators. Integer sums are exact, so an image's
+// features do not depend on how images are blocked, batched or threaded.
+//
+// Pixels enter centred, p - 128, and the centring is folded into the offset.
+// The scale of component d is the largest for which no int32 accumulator can
+// overflow: every partial sum is bounded by 128 * sum_i |q_d,i|, and that
+// bound is held below 2^31 (and |q_d,i| below 2^15). With a 13,230-pixel
+// basis this keeps about 13 significant bits per weight; the feature error is
+// a few 1e-5 of the feature norm (tests/bank/projection_test.cpp bounds it).
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace grasptune {
+
+// Components are packed in groups that one micro-kernel pass keeps in
+// registers (kGroup components x up to 4 images of zmm accumulators).
+inline constexpr int kProjectionGroup = 6;
+inline constexpr int kProjectionChunk = 32;  // int16 lanes of one zmm
+
+struct QuantizedBasis {
+  int pixels = 0, dims = 0;
+  int chunks = 0;  // ceil(pixels / 32); the last chunk's padding weights are 0
+  int groups = 0;  // ceil(dims / kProjectionGroup); padding components are 0
+  // groups x chunks x kProjectionGroup x 32 weights: one group's weights for
+  // one chunk of pixels are contiguous, so a pass streams them in order.
+  std::vector<int16_t> packed;
+  std::vector<double> dequant;  // dims: 1 / (255 * scale_d)
+  std::vector<double> offset;   // dims: (B m)_d - 128 sum_i q_d,i * dequant_d
+  std::vector<int64_t> bound;   // dims: 128 * sum_i |q_d,i|, < 2^31
+};
+
+// basis: D x P (rows are components), mean: P, in the 0..1 pixel scale.
+QuantizedBasis QuantizeBasis(const Eigen::Ref<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic,
+                                                                  Eigen::RowMajor>>& basis,
+                             const Eigen::Ref<const Eigen::VectorXf>& mean);
+
+// Whether this build has the integer kernel and this CPU can run it.
+bool IntegerProjectionAvailable();
+
+// images: n * pixels bytes, contiguous; features: n x dims row-major.
+// Requires IntegerProjectionAvailable().
+void ProjectQuantized(const QuantizedBasis& q, const uint8_t* images, int n, float* features);
+
+}  // namespace grasptune
