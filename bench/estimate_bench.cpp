@@ -3,6 +3,7 @@
 // images. Weights are random: the cost does not depend on their values.
 #include <benchmark/benchmark.h>
 
+#include <ctime>
 #include <random>
 
 #include "bank/module_bank.h"
@@ -49,6 +50,18 @@ const ModuleBank& Bank() {
   return bank;
 }
 
+// CPU seconds of the whole process (all threads): on a shared machine the
+// wall time depends on the neighbours, the CPU time per image much less.
+double ProcessCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+void SetCpuPerImage(benchmark::State& state, double cpu_seconds, double images) {
+  state.counters["cpu_us_per_image"] = benchmark::Counter(1e6 * cpu_seconds / images);
+}
+
 // A batch of images per call, parallel over image blocks (arg: batch size).
 void BM_Estimate_Batched(benchmark::State& state) {
   const ModuleBank& bank = Bank();
@@ -57,13 +70,33 @@ void BM_Estimate_Batched(benchmark::State& state) {
   EstimateOptions o;
   o.threads = 2;
   Estimates out;
+  bank.EstimateInto(images.data(), n, o, &out);  // warm the buffers and the thread pool
+  const double cpu0 = ProcessCpuSeconds();
   for (auto _ : state) {
     bank.EstimateInto(images.data(), n, o, &out);
     benchmark::DoNotOptimize(out.angles.data());
   }
+  SetCpuPerImage(state, ProcessCpuSeconds() - cpu0, double(state.iterations()) * double(n));
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(n));
 }
 BENCHMARK(BM_Estimate_Batched)->Arg(1024)->Arg(8192)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// The FE stage alone (the PCA projection), batched, to split the cost (args:
+// batch size, threads).
+void BM_Estimate_ProjectOnly(benchmark::State& state) {
+  const ModuleBank& bank = Bank();
+  const size_t n = size_t(state.range(0));
+  std::vector<uint8_t> images = RandomImages(n, 3);
+  benchmark::DoNotOptimize(bank.Features(images.data(), n, int(state.range(1))).data());
+  const double cpu0 = ProcessCpuSeconds();
+  for (auto _ : state) {
+    RowMatrixF x = bank.Features(images.data(), n, int(state.range(1)));
+    benchmark::DoNotOptimize(x.data());
+  }
+  SetCpuPerImage(state, ProcessCpuSeconds() - cpu0, double(state.iterations()) * double(n));
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(n));
+}
+BENCHMARK(BM_Estimate_ProjectOnly)->Args({1024, 1})->Args({1024, 2})->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // One image per call; with ->Threads(2) two callers share the machine.
 void BM_Estimate_Single(benchmark::State& state) {
@@ -74,10 +107,15 @@ void BM_Estimate_Single(benchmark::State& state) {
   o.threads = 1;
   Estimates out;
   size_t i = 0;
+  const double cpu0 = ProcessCpuSeconds();
   for (auto _ : state) {
     bank.EstimateInto(images.data() + (i++ % kDistinct) * kPixels, 1, o, &out);
     benchmark::DoNotOptimize(out.angles.data());
   }
+  // Process CPU over all callers (counters are summed over threads, so only
+  // the first reports; the callers run about equally many iterations).
+  if (state.thread_index() == 0)
+    SetCpuPerImage(state, ProcessCpuSeconds() - cpu0, double(state.iterations()) * state.threads());
   state.SetItemsProcessed(int64_t(state.iterations()));
 }
 BENCHMARK(BM_Estimate_Single)->Threads(1)->Threads(2)->UseRealTime()->Unit(benchmark::kMicrosecond);

@@ -71,80 +71,84 @@ namespace {
 
 constexpr int kG = kProjectionGroup;
 
-// I images x kG components of one group, U interleaved accumulator sets per
-// pair (more independent dependency chains when I is small). Writes the exact
-// int32 dot products to acc_out[i * stride + c].
-template <int I, int U>
-[[gnu::always_inline]] inline void GroupBlock(const int16_t* w, int pixels, const uint8_t* images,
-                                              int32_t* acc_out, int stride) {
-  const int full = pixels / kProjectionChunk;
-  const int tail = pixels % kProjectionChunk;
+// Chunks [k0, k1) of I images against one group's kG components, adding to
+// the I x kG int32 vectors in `sums`. One function with local accumulators,
+// so that they live in registers (24 for I = 4) through the loop.
+template <int I>
+[[gnu::noinline]] void GroupChunks(const int16_t* __restrict w, const uint8_t* __restrict images, int pixels, int k0,
+                                   int k1, __m512i* __restrict sums) {
   const __m512i centre = _mm512_set1_epi16(int16_t(kPixelCentre));
-  __m512i acc[U][I][kG];
-#pragma GCC unroll 16
-  for (int u = 0; u < U; ++u)
-#pragma GCC unroll 16
-    for (int i = 0; i < I; ++i)
-#pragma GCC unroll 16
-      for (int c = 0; c < kG; ++c) acc[u][i][c] = _mm512_setzero_si512();
-  auto step = [&](int u, int k, const __m512i* p) {
-    const int16_t* wk = w + size_t(k) * kG * kProjectionChunk;
-#pragma GCC unroll 16
-    for (int c = 0; c < kG; ++c) {
-      const __m512i wc = _mm512_loadu_si512(wk + c * kProjectionChunk);
-#pragma GCC unroll 16
-      for (int i = 0; i < I; ++i) acc[u][i][c] = _mm512_dpwssd_epi32(acc[u][i][c], p[i], wc);
-    }
-  };
-  auto load = [&](int k, __m512i* p) {
-#pragma GCC unroll 16
+  __m512i acc[I][kG];
+#pragma GCC unroll 8
+  for (int i = 0; i < I; ++i)
+#pragma GCC unroll 8
+    for (int c = 0; c < kG; ++c) acc[i][c] = _mm512_load_si512(sums + i * kG + c);
+  for (int k = k0; k < k1; ++k) {
+    __m512i p[I];
+#pragma GCC unroll 8
     for (int i = 0; i < I; ++i)
       p[i] = _mm512_sub_epi16(_mm512_cvtepu8_epi16(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(
-                                  images + size_t(i) * pixels + k * kProjectionChunk))),
+                                  images + size_t(i) * pixels + size_t(k) * kProjectionChunk))),
                               centre);
-  };
-  int k = 0;
-  for (; k + U <= full; k += U) {
-#pragma GCC unroll 16
-    for (int u = 0; u < U; ++u) {
-      __m512i p[I];
-      load(k + u, p);
-      step(u, k + u, p);
+    const int16_t* wk = w + size_t(k) * kG * kProjectionChunk;
+#pragma GCC unroll 8
+    for (int c = 0; c < kG; ++c) {
+      __m512i wc = _mm512_loadu_si512(wk + c * kProjectionChunk);
+      // Keep the weights in a register for all I images: as a memory operand
+      // of every vpdpwssd the loads, not the multiplies, would set the pace.
+      __asm__("" : "+v"(wc));
+#pragma GCC unroll 8
+      for (int i = 0; i < I; ++i) acc[i][c] = _mm512_dpwssd_epi32(acc[i][c], p[i], wc);
     }
   }
-  for (; k < full; ++k) {
-    __m512i p[I];
-    load(k, p);
-    step(0, k, p);
-  }
-  if (tail) {
-    // Masked loads: the bytes past the last image may not be readable. The
-    // padding lanes become -128 but meet zero weights.
-    const __mmask32 mask = (__mmask32(1) << tail) - 1;
-    __m512i p[I];
-#pragma GCC unroll 16
-    for (int i = 0; i < I; ++i)
-      p[i] = _mm512_sub_epi16(
-          _mm512_cvtepu8_epi16(_mm256_maskz_loadu_epi8(mask, images + size_t(i) * pixels + full * kProjectionChunk)),
-          centre);
-    step(0, full, p);
-  }
-#pragma GCC unroll 16
+#pragma GCC unroll 8
   for (int i = 0; i < I; ++i)
-#pragma GCC unroll 16
+#pragma GCC unroll 8
+    for (int c = 0; c < kG; ++c) _mm512_store_si512(sums + i * kG + c, acc[i][c]);
+}
+
+// The last, partial chunk. Masked loads: the bytes past the last image may
+// not be readable; the padding lanes become -128 but meet zero weights.
+template <int I>
+void GroupTail(const int16_t* w, const uint8_t* images, int pixels, __m512i* sums) {
+  const int full = pixels / kProjectionChunk, tail = pixels % kProjectionChunk;
+  if (tail == 0) return;
+  const __mmask32 mask = (__mmask32(1) << tail) - 1;
+  const __m512i centre = _mm512_set1_epi16(int16_t(kPixelCentre));
+  const int16_t* wk = w + size_t(full) * kG * kProjectionChunk;
+  for (int i = 0; i < I; ++i) {
+    const __m512i p = _mm512_sub_epi16(
+        _mm512_cvtepu8_epi16(_mm256_maskz_loadu_epi8(mask, images + size_t(i) * pixels + full * kProjectionChunk)),
+        centre);
+    for (int c = 0; c < kG; ++c)
+      sums[i * kG + c] = _mm512_dpwssd_epi32(sums[i * kG + c], p, _mm512_loadu_si512(wk + c * kProjectionChunk));
+  }
+}
+
+// I images x one group: exact int32 dot products into acc_out[i * stride + c].
+template <int I>
+void GroupBlock(const int16_t* w, int pixels, const uint8_t* images, int32_t* acc_out, int stride) {
+  alignas(64) __m512i sums[I * kG];
+  for (auto& v : sums) v = _mm512_setzero_si512();
+  GroupChunks<I>(w, images, pixels, 0, pixels / kProjectionChunk, sums);
+  GroupTail<I>(w, images, pixels, sums);
+  for (int i = 0; i < I; ++i)
     for (int c = 0; c < kG; ++c) {
-      __m512i s = acc[0][i][c];
-#pragma GCC unroll 16
-      for (int u = 1; u < U; ++u) s = _mm512_add_epi32(s, acc[u][i][c]);
-      acc_out[i * stride + c] = _mm512_reduce_add_epi32(s);
+      // Through memory, not _mm512_reduce_add_epi32, which trips GCC 12's
+      // -Wuninitialized on its own headers; it runs once per pass.
+      alignas(64) int32_t lanes[16];
+      _mm512_store_si512(lanes, sums[i * kG + c]);
+      int32_t total = 0;
+      for (int32_t v : lanes) total += v;
+      acc_out[i * stride + c] = total;
     }
 }
 
-template <int I, int U>
+template <int I>
 void ImageBlock(const QuantizedBasis& q, const uint8_t* images, float* features) {
   alignas(64) int32_t acc[I * kG];
   for (int g = 0; g < q.groups; ++g) {
-    GroupBlock<I, U>(q.packed.data() + size_t(g) * q.chunks * kG * kProjectionChunk, q.pixels, images,
+    GroupBlock<I>(q.packed.data() + size_t(g) * q.chunks * kG * kProjectionChunk, q.pixels, images,
                      acc, kG);
     const int d0 = g * kG, d1 = std::min(q.dims, d0 + kG);
     for (int i = 0; i < I; ++i)
@@ -169,11 +173,11 @@ void ProjectQuantized(const QuantizedBasis& q, const uint8_t* images, int n, flo
   GT_CHECK(IntegerProjectionAvailable());
 #if GT_HAVE_VNNI
   int i = 0;
-  for (; i + 4 <= n; i += 4) ImageBlock<4, 1>(q, images + size_t(i) * q.pixels, features + size_t(i) * q.dims);
+  for (; i + 4 <= n; i += 4) ImageBlock<4>(q, images + size_t(i) * q.pixels, features + size_t(i) * q.dims);
   switch (n - i) {
-    case 3: ImageBlock<3, 1>(q, images + size_t(i) * q.pixels, features + size_t(i) * q.dims); break;
-    case 2: ImageBlock<2, 2>(q, images + size_t(i) * q.pixels, features + size_t(i) * q.dims); break;
-    case 1: ImageBlock<1, 4>(q, images + size_t(i) * q.pixels, features + size_t(i) * q.dims); break;
+    case 3: ImageBlock<3>(q, images + size_t(i) * q.pixels, features + size_t(i) * q.dims); break;
+    case 2: ImageBlock<2>(q, images + size_t(i) * q.pixels, features + size_t(i) * q.dims); break;
+    case 1: ImageBlock<1>(q, images + size_t(i) * q.pixels, features + size_t(i) * q.dims); break;
     default: break;
   }
 #else
