@@ -96,7 +96,7 @@ void BM_Estimate_ProjectOnly(benchmark::State& state) {
   SetCpuPerImage(state, ProcessCpuSeconds() - cpu0, double(state.iterations()) * double(n));
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(n));
 }
-BENCHMARK(BM_Estimate_ProjectOnly)->Args({1024, 1})->Args({1024, 2})->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Estimate_ProjectOnly)->Args({1, 1})->Args({1024, 1})->Args({1024, 2})->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // One image per call; with ->Threads(2) two callers share the machine.
 void BM_Estimate_Single(benchmark::State& state) {

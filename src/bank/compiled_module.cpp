@@ -24,6 +24,13 @@ void FoldLayer(const double* w, int in, int out, const Eigen::RowVectorXd* mean,
   *bias = bf.transpose().cast<float>();
 }
 
+// tanh over the whole contiguous block: with the bias broadcast in the same
+// expression Eigen evaluates it coefficient by coefficient, not in packets.
+void TanhInPlace(RowMatrixF& m) {
+  Eigen::Map<Eigen::ArrayXf> a(m.data(), m.size());
+  a = a.tanh();
+}
+
 }  // namespace
 
 CompiledModule::CompiledModule(const Module& m) {
@@ -82,7 +89,8 @@ void CompiledModule::Evaluate(const float* features, int n, float* poses, int po
   Eigen::Map<const RowMatrixF> x(features, n, dims_);
   s.hidden.resize(n, hidden_);
   s.hidden.noalias() = x * w1_;
-  s.hidden = (s.hidden.rowwise() + b1_).array().tanh().matrix();
+  s.hidden.rowwise() += b1_;
+  TanhInPlace(s.hidden);
   s.logits.resize(n, kernels_);
   s.logits.noalias() = s.hidden * wl_;
   s.logits.rowwise() += bl_;
@@ -97,7 +105,8 @@ void CompiledModule::Evaluate(const float* features, int n, float* poses, int po
   }
   s.forward_hidden.resize(n, forward_hidden_);
   s.forward_hidden.noalias() = t * f1_;
-  s.forward_hidden = (s.forward_hidden.rowwise() + c1_).array().tanh().matrix();
+  s.forward_hidden.rowwise() += c1_;
+  TanhInPlace(s.forward_hidden);
   s.expected.resize(n, dims_);
   s.expected.noalias() = s.forward_hidden * f2_;
   s.expected.rowwise() += c2_;
