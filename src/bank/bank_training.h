@@ -1,7 +1,8 @@
 #pragma once
 // Training the modules of a bank with the paper's model selection (Table 1):
 // per module, the MDN over hidden units H x kernels K (keep the highest
-// validation likelihood) and the forward MLP over hidden units L (keep the
+// validation likelihood, or by default the lowest validation error of its
+// estimate) and the forward MLP over hidden units L (keep the
 // lowest validation error). Every (module, grid point) is an independent job
 // with its own seed derived from (seed, module, grid point); jobs run in
 // parallel and the selection is made after all finish, so the result is the
@@ -30,6 +31,9 @@ struct BankTrainOptions {
   std::vector<int> mlp_hidden{5, 7, 9};
   TrainOptions mdn;  // optimizer, limits, patience, restarts (seed is overridden per job)
   TrainOptions mlp;
+  // Keep the MDN grid point with the lowest validation error of its estimate
+  // (true) or, as the paper, the highest validation likelihood (false).
+  bool select_mdn_by_estimate = true;
   uint64_t seed = 1;
   int threads = 0;  // 0: OpenMP's default
   BankTrainOptions();

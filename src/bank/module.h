@@ -23,7 +23,9 @@ struct ModuleKey {
 struct GridResult {
   int hidden = 0;
   int kernels = 0;  // MDN only (0 for the forward MLP)
-  double validation_score = 0;  // MDN: mean NLL (lower = higher likelihood); MLP: mean squared error
+  // MDN: mean squared error of the estimate, or mean NLL (lower = higher
+  // likelihood) with select_mdn_by_estimate off; MLP: mean squared error.
+  double validation_score = 0;
   int iterations = 0;
   double seconds = 0;
 };

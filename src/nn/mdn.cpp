@@ -26,6 +26,11 @@ Mdn::Mdn(int inputs, int hidden, int kernels, int outputs)
   w_ = Eigen::VectorXd::Zero(num_parameters());
 }
 
+void Mdn::set_sigma_floor(double floor) {
+  if (!(floor >= 0 && floor < 1e6)) Fail("MDN sigma floor must be in [0, 1e6) (got {})", floor);
+  sigma_floor_ = floor;
+}
+
 int Mdn::num_parameters() const {
   return MlpParameterCount({inputs_, hidden_, kernels_ * (2 + outputs_)});
 }

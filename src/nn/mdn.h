@@ -50,6 +50,8 @@ class Mdn {
   const Standardizer& input_standardizer() const { return in_; }
   const Standardizer& target_standardizer() const { return out_; }
   double sigma_floor() const { return sigma_floor_; }
+  // Throws Error unless 0 <= floor < 1e6 (standardised target units).
+  void set_sigma_floor(double floor);
   void Save(ArchiveWriter& out) const;
   static Mdn Load(ArchiveReader& in);
 
@@ -78,6 +80,25 @@ class MdnLoss : public DifferentiableFunction {
   mutable std::vector<int> order_;
 };
 
+// Validation score for early stopping on the estimate itself: the summed
+// squared error (standardised target units) of the mean of the most probable
+// kernel. Not differentiable: only Evaluate may be called.
+class MdnEstimateError : public DifferentiableFunction {
+ public:
+  MdnEstimateError(const Mdn& model, Eigen::MatrixXd x, Eigen::MatrixXd t);
+  int num_parameters() const override;
+  double Evaluate(const Eigen::VectorXd& w) const override;
+  double EvaluateWithGradient(const Eigen::VectorXd& w, Eigen::VectorXd* g) const override;
+
+ private:
+  const Mdn& model_;
+  Eigen::MatrixXd x_, t_;  // samples as columns, standardised
+};
+
+// Sets the model's sigma floor from options, fits the standardizers, trains
+// from the GMM initialisation with options.restarts restarts; with validation
+// data, w ends at the best validation point (NLL, or the estimate's error
+// when options.validate_estimate).
 TrainingSummary TrainMdn(Mdn& model, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t,
                          const Eigen::MatrixXd& x_val, const Eigen::MatrixXd& t_val,
                          const TrainOptions& options);

@@ -65,6 +65,20 @@ struct TrainOptions {
   OptimizerOptions optimizer_options;
   int restarts = 1;  // random restarts; the best validation loss wins
   unsigned long long seed = 1;
+  // Gaussian prior on the connection weights (biases stay free): alpha/2 ||w||^2
+  // is added to the summed training loss, as Netlab's `alpha`. Validation
+  // losses never include it.
+  double weight_decay = 0;
+  // MDN only: floor of the kernel widths in standardised target units.
+  double sigma_floor = 1e-3;
+  // MDN only: early stopping (and the choice among restarts) watches the mean
+  // squared error of the estimate (the mean of the most probable kernel) on
+  // the validation set instead of its negative log-likelihood.
+  bool validate_estimate = false;
+  // One scale for every input column (the root mean variance) instead of one
+  // per column: the relative sizes of the inputs survive standardisation.
+  bool shared_input_scale = false;
+  bool IsValid(std::string* error) const;
 };
 
 // Fits standardizers on (x, t), initialises from seed, trains with early

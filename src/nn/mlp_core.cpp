@@ -79,4 +79,15 @@ void MlpInitWeights(const std::vector<int>& sizes, double* w, std::mt19937_64& r
   }
 }
 
+Eigen::VectorXd MlpWeightMask(const std::vector<int>& sizes) {
+  Eigen::VectorXd mask(MlpParameterCount(sizes));
+  for (size_t l = 0, off = 0; l + 1 < sizes.size(); ++l) {
+    const int in = sizes[l], out = sizes[l + 1];
+    mask.segment(off, out * in).setOnes();
+    mask.segment(off + out * in, out).setZero();
+    off += out * (in + 1);
+  }
+  return mask;
+}
+
 }  // namespace grasptune

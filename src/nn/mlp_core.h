@@ -25,5 +25,8 @@ void MlpBackward(const std::vector<int>& sizes, const double* w, const Eigen::Re
 // Scaled-uniform initial weights for tanh units: each unit's summed input has
 // about unit variance for standardised inputs.
 void MlpInitWeights(const std::vector<int>& sizes, double* w, std::mt19937_64& rng);
+// 1 for every connection weight, 0 for every bias, in the parameter layout:
+// the mask of the weight-decay prior (biases only shift units and stay free).
+Eigen::VectorXd MlpWeightMask(const std::vector<int>& sizes);
 
 }  // namespace grasptune

@@ -19,6 +19,14 @@ void Standardizer::Fit(const Eigen::MatrixXd& x) {
     if (!(scale[c] > 1e-12 * std::max(1.0, std::abs(mean[c])))) scale[c] = 1.0;
 }
 
+void Standardizer::FitSharedScale(const Eigen::MatrixXd& x) {
+  Fit(x);
+  const double denom = x.rows() > 1 ? double(x.rows() - 1) : 1.0;
+  const double var = (x.rowwise() - mean).array().square().sum() / (denom * double(x.cols()));
+  const double s = std::sqrt(var);
+  if (s > 1e-12 * std::max(1.0, mean.cwiseAbs().maxCoeff())) scale.setConstant(s);
+}
+
 Eigen::MatrixXd Standardizer::Apply(const Eigen::MatrixXd& x) const {
   if (x.cols() != mean.size())
     Fail("standardizer expects {} columns, the data has {}", mean.size(), x.cols());

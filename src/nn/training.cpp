@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
+
 #include "nn/random.h"
 #include "util/error.h"
 #include "util/progress.h"
@@ -21,6 +23,42 @@ void CheckTrainingData(const std::string& what, const Eigen::MatrixXd& x, const 
   if (t.cols() != outputs) Fail("{}: targets have {} columns, the network expects {}", what, t.cols(), outputs);
   if (!x.allFinite()) Fail("{}: inputs contain non-finite values", what);
   if (!t.allFinite()) Fail("{}: targets contain non-finite values", what);
+}
+
+bool TrainOptions::IsValid(std::string* error) const {
+  auto bad = [error](std::string msg) {
+    if (error) *error = std::move(msg);
+    return false;
+  };
+  if (restarts < 1) return bad(fmt::format("restarts must be >= 1 (got {})", restarts));
+  if (!(weight_decay >= 0) || !std::isfinite(weight_decay))
+    return bad(fmt::format("weight_decay must be finite and >= 0 (got {})", weight_decay));
+  if (!(sigma_floor >= 0) || !(sigma_floor < 1e6))
+    return bad(fmt::format("sigma_floor must be in [0, 1e6) (got {})", sigma_floor));
+  return optimizer_options.IsValid(error);
+}
+
+PenalizedFunction::PenalizedFunction(const DifferentiableFunction& f, Eigen::VectorXd mask, double alpha)
+    : f_(f), mask_(std::move(mask)), alpha_(alpha) {
+  GT_CHECK(mask_.size() == f.num_parameters());
+}
+
+double PenalizedFunction::Evaluate(const Eigen::VectorXd& w) const {
+  return f_.Evaluate(w) + 0.5 * alpha_ * (mask_.array() * w.array().square()).sum();
+}
+
+double PenalizedFunction::EvaluateWithGradient(const Eigen::VectorXd& w, Eigen::VectorXd* g) const {
+  const double e = f_.EvaluateWithGradient(w, g);
+  g->array() += alpha_ * mask_.array() * w.array();
+  return e + 0.5 * alpha_ * (mask_.array() * w.array().square()).sum();
+}
+
+double PenalizedFunction::EvaluateBatchWithGradient(const Eigen::VectorXd& w, int batch, int batch_size,
+                                                    Eigen::VectorXd* g) const {
+  const double share = alpha_ / f_.num_batches(batch_size);
+  const double e = f_.EvaluateBatchWithGradient(w, batch, batch_size, g);
+  g->array() += share * mask_.array() * w.array();
+  return e + 0.5 * share * (mask_.array() * w.array().square()).sum();
 }
 
 TrainingSummary TrainWithRestarts(const DifferentiableFunction& train,

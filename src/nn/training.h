@@ -13,6 +13,26 @@ namespace grasptune {
 void CheckTrainingData(const std::string& what, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t,
                        int inputs, int outputs, bool allow_empty);
 
+// f plus alpha/2 * sum_i mask_i w_i^2 (a Gaussian prior on the masked
+// parameters). Mini-batches carry the share 1/num_batches of the prior, so an
+// epoch of batches adds it once.
+class PenalizedFunction : public DifferentiableFunction {
+ public:
+  PenalizedFunction(const DifferentiableFunction& f, Eigen::VectorXd mask, double alpha);
+  int num_parameters() const override { return f_.num_parameters(); }
+  double Evaluate(const Eigen::VectorXd& w) const override;
+  double EvaluateWithGradient(const Eigen::VectorXd& w, Eigen::VectorXd* g) const override;
+  int num_batches(int batch_size) const override { return f_.num_batches(batch_size); }
+  double EvaluateBatchWithGradient(const Eigen::VectorXd& w, int batch, int batch_size,
+                                   Eigen::VectorXd* g) const override;
+  void Shuffle(unsigned long long seed) const override { f_.Shuffle(seed); }
+
+ private:
+  const DifferentiableFunction& f_;
+  Eigen::VectorXd mask_;
+  double alpha_;
+};
+
 // Runs options.restarts optimizations, restart r starting from init(rng_r, w)
 // with rng_r seeded by MixSeed(options.seed, r). Keeps the restart with the
 // best validation loss (training loss without validation) in w.
