@@ -1,7 +1,8 @@
-// The generate / preview / stats commands end to end, in process.
+// The commands end to end, in process.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -114,6 +115,36 @@ TEST(StatsCommand, BadInputIsAnError) {
   WriteFileAtomic(junk, "not hdf5");
   EXPECT_EQ(RunArgs({"stats", junk.string()}), 1);
   EXPECT_EQ(RunArgs({"stats", "/nonexistent/x.h5"}), 1);
+}
+
+// train -> estimate end to end on a tiny set: a right-sized PNG gives one CSV
+// row per image, the same on a second run; a wrongly sized image is an error
+// that names the input and leaves no CSV behind.
+TEST(EstimateCommand, TrainEstimateAndWrongImageSize) {
+  const fs::path data = Dir() / "est.h5", model = Dir() / "est.gtm";
+  ASSERT_EQ(RunArgs({"generate", "-o", data.string(), "--classes", "PG,WH", "--views=0",
+                     "--actions", "3", "--frames", "8", "--size", "24x33", "--supersample", "1",
+                     "-q"}),
+            0);
+  ASSERT_EQ(RunArgs({"train", data.string(), "--classes", "PG,WH", "--views=0", "--split",
+                     "1/1/1", "--components", "5", "--quick", "-q", "-o", model.string()}),
+            0);
+  const Dataset d = ReadDataset(data);
+  GrayImage frame(d.width, d.height);
+  std::copy(d.image(5), d.image(5) + d.pixels_per_image(), frame.pixels.begin());
+  const fs::path png = Dir() / "frame.png", csv1 = Dir() / "a.csv", csv2 = Dir() / "b.csv";
+  WritePng(png, frame);
+  ASSERT_EQ(RunArgs({"estimate", model.string(), png.string(), "--csv", csv1.string()}), 0);
+  ASSERT_EQ(RunArgs({"estimate", model.string(), png.string(), "--csv", csv2.string()}), 0);
+  const std::string rows = ReadFile(csv1, "csv");
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 2);  // header + one image
+  EXPECT_EQ(rows, ReadFile(csv2, "csv"));
+
+  const fs::path wrong = Dir() / "wrong.png", csv3 = Dir() / "c.csv";
+  WritePng(wrong, GrayImage(d.width + 1, d.height));
+  EXPECT_EQ(RunArgs({"estimate", model.string(), wrong.string(), "--csv", csv3.string()}), 1);
+  EXPECT_FALSE(fs::exists(csv3));
+  EXPECT_EQ(RunArgs({"estimate", data.string(), png.string()}), 1);  // not a model file
 }
 
 // Removes the scratch directory when all tests are done.
