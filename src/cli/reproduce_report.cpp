@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/contact_sheet.h"
 #include "cli/report_pictures.h"
 #include "experiments/paper_results.h"
 #include "experiments/results_files.h"
@@ -61,6 +62,11 @@ std::vector<std::string> WriteReport(const ReportContext& ctx, const std::vector
       "set; E_NORM in degrees over all 16 angles (mean +- population std); E_SEL = % of frames whose own module "
       "did not give the lowest error.\n\n",
       kVersion, ctx.seed, ctx.quick ? "quick (one point per network)" : "full", ctx.seconds, ctx.dataset_note);
+  // The data set itself, as `grasptune preview` draws it.
+  WritePng(ctx.out / "dataset_preview.png", MakeContactSheet(*ctx.data, ContactSheetOptions{}));
+  written.push_back("dataset_preview.png");
+  md += "Sample frames of the data set (rows: class and action; column groups: viewpoints; frames "
+        "left to right):\n\n![data set](dataset_preview.png)\n\n";
   for (const auto& r : results) {
     const std::string name = r.spec.name;
     std::filesystem::create_directories(ctx.out / name);
