@@ -13,7 +13,8 @@ namespace grasptune {
 namespace {
 
 struct TrainArgs {
-  std::string data, output, classes = "PG,WH", views = "0", split = "5/5/10", mdn_hidden, mdn_kernels, mlp_hidden, mdn_optimizer;
+  std::string data, output, classes = "PG,WH", views = "0", split = "5/5/10", mdn_hidden, mdn_kernels, mlp_hidden, mdn_optimizer,
+      mdn_select = "estimate";
   double elevation = 0;
   uint64_t seed = 1;
   int components = 30, threads = 0;
@@ -48,6 +49,9 @@ void RunTrain(const TrainArgs& a) {
   if (!a.mdn_optimizer.empty()) spec.train.mdn.optimizer = StringToOptimizerType(a.mdn_optimizer);
   if (a.mdn_patience >= 0) spec.train.mdn.optimizer_options.patience = a.mdn_patience;
   if (a.mlp_patience >= 0) spec.train.mlp.optimizer_options.patience = a.mlp_patience;
+  if (a.mdn_select != "estimate" && a.mdn_select != "likelihood")
+    Fail("--mdn-select: expected 'estimate' or 'likelihood', got '{}'", a.mdn_select);
+  spec.train.select_mdn_by_estimate = a.mdn_select == "estimate";
   std::string why;
   if (!spec.IsValid(&why)) Fail("train: {}", why);
   CheckWritable(a.output, "model file");
@@ -89,7 +93,7 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_option("--seed", a->seed, "Seed of the split, the PCA and every training job")->capture_default_str();
   cmd->add_option("--components", a->components, "Number of PCA features D")->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
-  cmd->add_option("--mdn-iterations", a->mdn_iterations, "Cap on SCG iterations per MDN (default 300)");
+  cmd->add_option("--mdn-iterations", a->mdn_iterations, "Cap on SCG iterations per MDN (default 600)");
   cmd->add_option("--mlp-iterations", a->mlp_iterations, "Cap on RProp iterations per forward MLP (default 500)");
   cmd->add_option("--mdn-patience", a->mdn_patience, "Early-stopping patience of the MDNs (iterations; 0: off)");
   cmd->add_option("--mlp-patience", a->mlp_patience, "Early-stopping patience of the forward MLPs (0: off)");
@@ -97,6 +101,10 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_option("--mdn-kernels", a->mdn_kernels, "MDN kernel grid (default 3:1:10)");
   cmd->add_option("--mlp-hidden", a->mlp_hidden, "Forward MLP hidden-unit grid (default 5,7,9)");
   cmd->add_option("--mdn-optimizer", a->mdn_optimizer, "MDN optimizer: scg (default), rprop or adam");
+  cmd->add_option("--mdn-select", a->mdn_select,
+                  "How the MDN grid point is chosen: 'estimate' (lowest validation error of the estimate, "
+                  "the default) or 'likelihood' (highest validation likelihood, the paper's rule)")
+      ->capture_default_str();
   cmd->add_flag("--quick", a->quick, "One grid point per network (H=9, K=4, L=9): for smoke tests");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
   cmd->callback([a] { RunTrain(*a); });
