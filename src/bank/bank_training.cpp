@@ -40,6 +40,12 @@ BankTrainOptions::BankTrainOptions() {
   mlp.optimizer_options.patience = 50;
 }
 
+void BankTrainOptions::UseQuickGrid() {
+  mdn_hidden = {9};
+  mdn_kernels = {4};
+  mlp_hidden = {9};
+}
+
 bool BankTrainOptions::IsValid(std::string* error) const {
   auto fail = [error](const std::string& e) {
     if (error) *error = e;

@@ -37,6 +37,8 @@ struct BankTrainOptions {
   uint64_t seed = 1;
   int threads = 0;  // 0: OpenMP's default
   BankTrainOptions();
+  // One grid point per network (H=9, K=4, L=9): smoke tests, not the paper.
+  void UseQuickGrid();
   bool IsValid(std::string* error) const;
   nlohmann::json ToJson() const;
 };

@@ -81,9 +81,7 @@ void RunReproduce(const ReproduceArgs& a) {
   options.train.threads = a.threads;
   options.estimate.threads = a.threads;
   if (a.quick) {
-    options.train.mdn_hidden = {9};
-    options.train.mdn_kernels = {4};
-    options.train.mlp_hidden = {9};
+    options.train.UseQuickGrid();
     options.train.mdn.optimizer_options.max_iterations = 100;
     options.train.mlp.optimizer_options.max_iterations = 150;
   }

@@ -32,9 +32,7 @@ void RunTrain(const TrainArgs& a) {
   spec.components = a.components;
   spec.train.threads = a.threads;
   if (a.quick) {
-    spec.train.mdn_hidden = {9};
-    spec.train.mdn_kernels = {4};
-    spec.train.mlp_hidden = {9};
+    spec.train.UseQuickGrid();
   }
   if (a.mdn_iterations > 0) spec.train.mdn.optimizer_options.max_iterations = a.mdn_iterations;
   if (a.mlp_iterations > 0) spec.train.mlp.optimizer_options.max_iterations = a.mlp_iterations;
@@ -79,6 +77,7 @@ void RunTrain(const TrainArgs& a) {
 
 void AddTrainCommand(CLI::App& app) {
   auto a = std::make_shared<TrainArgs>();
+  const BankTrainOptions defaults;
   CLI::App* cmd = app.add_subcommand(
       "train",
       "Train the action-tuned module bank: PCA features fitted on the training frames, then per\n"
@@ -93,8 +92,8 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_option("--seed", a->seed, "Seed of the split, the PCA and every training job")->capture_default_str();
   cmd->add_option("--components", a->components, "Number of PCA features D")->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
-  cmd->add_option("--mdn-iterations", a->mdn_iterations, "Cap on SCG iterations per MDN (default 600)");
-  cmd->add_option("--mlp-iterations", a->mlp_iterations, "Cap on RProp iterations per forward MLP (default 500)");
+  cmd->add_option("--mdn-iterations", a->mdn_iterations, fmt::format("Cap on SCG iterations per MDN (default {})", defaults.mdn.optimizer_options.max_iterations));
+  cmd->add_option("--mlp-iterations", a->mlp_iterations, fmt::format("Cap on RProp iterations per forward MLP (default {})", defaults.mlp.optimizer_options.max_iterations));
   cmd->add_option("--mdn-patience", a->mdn_patience, "Early-stopping patience of the MDNs (iterations; 0: off)");
   cmd->add_option("--mlp-patience", a->mlp_patience, "Early-stopping patience of the forward MLPs (0: off)");
   cmd->add_option("--mdn-hidden", a->mdn_hidden, "MDN hidden-unit grid (default 5,7,9)");
