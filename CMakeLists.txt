@@ -10,7 +10,15 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # -O2 plus the machine's vector units; no -ffast-math so results stay reproducible.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
-option(GRASPTUNE_NATIVE "Compile for this machine's CPU (-march=native)" ON)
+# Portable by default: every object is built for one fixed baseline (x86-64-v3,
+# AVX2 + FMA, on x86-64; the compiler's default elsewhere), never for the host,
+# so that a binary and its results do not depend on the machine that built it.
+option(GRASPTUNE_NATIVE "Compile for this machine's CPU (-march=native) instead of the baseline" OFF)
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
@@ -37,9 +45,11 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   set_source_files_properties(src/nn/mdn_core.cpp src/nn/mdn_loss.cpp
                               PROPERTIES COMPILE_OPTIONS -Wno-uninitialized)
 endif()
+# For every target alike: Eigen's alignment must agree across all objects.
 if(GRASPTUNE_NATIVE)
-  # For every target alike: Eigen's alignment must agree across all objects.
   add_compile_options(-march=native)
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_compile_options(-march=x86-64-v3)
 endif()
 
 configure_file(src/util/version.h.in ${CMAKE_BINARY_DIR}/generated/util/version.h @ONLY)
