@@ -27,7 +27,9 @@ struct GradientCheckResult {
   int worst_index = -1;
   bool ok = false;
 };
-// Central finite differences against EvaluateWithGradient at w.
+// Central finite differences against EvaluateWithGradient at w. A non-finite
+// loss at w, a gradient of the wrong size, or a non-finite entry (analytic or
+// numeric) counts as an infinite error, so `ok` is false.
 GradientCheckResult CheckGradient(const DifferentiableFunction& f, const Eigen::VectorXd& w,
                                   double step = 1e-6, double rel_tolerance = 1e-5);
 

@@ -86,14 +86,7 @@ Mixture Mdn::PredictMixture(const Eigen::MatrixXd& x) const {
 }
 
 Eigen::MatrixXd Mdn::PredictMostProbable(const Eigen::MatrixXd& x) const {
-  Eigen::MatrixXd y = Activations(*this, x);
-  Eigen::MatrixXd z(x.rows(), outputs_);
-  for (Eigen::Index n = 0; n < y.cols(); ++n) {
-    Eigen::Index best;
-    y.col(n).head(kernels_).maxCoeff(&best);  // the largest logit is the largest prior
-    z.row(n) = y.col(n).segment(2 * kernels_ + best * outputs_, outputs_).transpose();
-  }
-  return out_.Invert(z);
+  return out_.Invert(MdnMostProbableMeans(ShapeOf(*this), Activations(*this, x)).transpose());
 }
 
 double Mdn::MeanNegLogLikelihood(const Eigen::MatrixXd& x, const Eigen::MatrixXd& t) const {

@@ -80,9 +80,11 @@ class MdnLoss : public DifferentiableFunction {
   mutable std::vector<int> order_;
 };
 
-// Validation score for early stopping on the estimate itself: the summed
-// squared error (standardised target units) of the mean of the most probable
-// kernel. Not differentiable: only Evaluate may be called.
+// Validation score for early stopping on the estimate itself: the mean over
+// samples of the squared error, in raw target units, of the mean of the most
+// probable kernel (the score the bank's grid selection uses). x standardised,
+// t standardised; the model's target scale converts back. Not
+// differentiable: only Evaluate may be called.
 class MdnEstimateError : public DifferentiableFunction {
  public:
   MdnEstimateError(const Mdn& model, Eigen::MatrixXd x, Eigen::MatrixXd t);

@@ -61,4 +61,14 @@ double MdnOutputLoss(const MdnShape& s, const Eigen::MatrixXd& y, const Eigen::M
   return loss;
 }
 
+Eigen::MatrixXd MdnMostProbableMeans(const MdnShape& shape, const Eigen::MatrixXd& y) {
+  Eigen::MatrixXd z(shape.outputs, y.cols());
+  for (Eigen::Index n = 0; n < y.cols(); ++n) {
+    Eigen::Index best;
+    y.col(n).head(shape.kernels).maxCoeff(&best);
+    z.col(n) = y.col(n).segment(2 * shape.kernels + best * shape.outputs, shape.outputs);
+  }
+  return z;
+}
+
 }  // namespace grasptune

@@ -20,4 +20,10 @@ double MdnOutputLoss(const MdnShape& shape, const Eigen::MatrixXd& y, const Eige
 Eigen::MatrixXd MdnPriors(const MdnShape& shape, const Eigen::MatrixXd& y);
 Eigen::MatrixXd MdnSigmas(const MdnShape& shape, const Eigen::MatrixXd& y);
 
+// The paper's estimate, "the central value of the most probable branch": for
+// each column of y, the mean of the kernel with the largest mixing logit (the
+// largest logit is the largest prior; ties go to the lowest kernel). Returns
+// outputs x N, in the units of the means (standardised target space).
+Eigen::MatrixXd MdnMostProbableMeans(const MdnShape& shape, const Eigen::MatrixXd& y);
+
 }  // namespace grasptune

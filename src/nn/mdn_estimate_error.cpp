@@ -1,4 +1,5 @@
 #include "nn/mdn.h"
+#include "nn/mdn_core.h"
 #include "nn/mlp_core.h"
 #include "nn/single_thread.h"
 #include "util/error.h"
@@ -7,10 +8,13 @@ namespace grasptune {
 
 MdnEstimateError::MdnEstimateError(const Mdn& model, Eigen::MatrixXd x, Eigen::MatrixXd t) : model_(model) {
   if (x.rows() != t.rows()) Fail("MDN estimate error: {} input rows but {} target rows", x.rows(), t.rows());
+  if (x.rows() == 0) Fail("MDN estimate error: no samples");
   if (x.cols() != model.inputs())
     Fail("MDN estimate error: inputs have {} columns, the network expects {}", x.cols(), model.inputs());
   if (t.cols() != model.outputs())
     Fail("MDN estimate error: targets have {} columns, the network has {} outputs", t.cols(), model.outputs());
+  if (model.target_standardizer().scale.size() != model.outputs())
+    Fail("MDN estimate error: the target standardizer is not fitted");
   x_ = x.transpose();
   t_ = t.transpose();
 }
@@ -19,17 +23,15 @@ int MdnEstimateError::num_parameters() const { return model_.num_parameters(); }
 
 double MdnEstimateError::Evaluate(const Eigen::VectorXd& w) const {
   GT_CHECK(w.size() == model_.num_parameters());
-  const int k = model_.kernels(), dof = model_.outputs();
+  const MdnShape shape{model_.kernels(), model_.outputs(), model_.sigma_floor()};
   SingleThreadedEigen single_threaded;
   thread_local MlpActivations act;
-  MlpForward({model_.inputs(), model_.hidden(), k * (2 + dof)}, w.data(), x_, &act);
-  double sum = 0;
-  for (Eigen::Index n = 0; n < act.output.cols(); ++n) {
-    Eigen::Index best;
-    act.output.col(n).head(k).maxCoeff(&best);  // the largest logit is the largest prior
-    sum += (act.output.col(n).segment(2 * k + best * dof, dof) - t_.col(n)).squaredNorm();
-  }
-  return sum;
+  MlpForward({model_.inputs(), model_.hidden(), shape.rows()}, w.data(), x_, &act);
+  // Back to raw target units (a standardised difference times the column's
+  // scale), so that early stopping ranks exactly as the grid selection does.
+  const Eigen::MatrixXd diff = MdnMostProbableMeans(shape, act.output) - t_;
+  const Eigen::VectorXd scale = model_.target_standardizer().scale.transpose();
+  return (scale.asDiagonal() * diff).colwise().squaredNorm().mean();
 }
 
 double MdnEstimateError::EvaluateWithGradient(const Eigen::VectorXd&, Eigen::VectorXd*) const {

@@ -22,6 +22,10 @@ TrainingSummary ScgOptimizer::Optimize(const DifferentiableFunction& f, Eigen::V
   Eigen::VectorXd g(n), g_old(n), g_plus(n), g_new(n), w_new(n);
   double f_old = f.EvaluateWithGradient(w, &g);
   double f_now = f_old;
+  if (!std::isfinite(f_old) || !g.allFinite()) {  // nothing to descend from
+    monitor.NumericalFailure(0);
+    return monitor.Finish(w);
+  }
   Eigen::VectorXd d = -g;
   bool success = true;
   Eigen::Index n_success = 0;
@@ -40,6 +44,10 @@ TrainingSummary ScgOptimizer::Optimize(const DifferentiableFunction& f, Eigen::V
       }
       const double sigma = kSigma0 / std::sqrt(kappa);
       f.EvaluateWithGradient(w + sigma * d, &g_plus);
+      if (!g_plus.allFinite()) {  // the curvature along d cannot be measured
+        monitor.NumericalFailure(it);
+        break;
+      }
       theta = d.dot(g_plus - g) / sigma;
     }
     // Raise the curvature until the quadratic model is positive definite.
@@ -52,6 +60,13 @@ TrainingSummary ScgOptimizer::Optimize(const DifferentiableFunction& f, Eigen::V
     w_new = w + alpha * d;
     const double f_new = f.EvaluateWithGradient(w_new, &g_new);
     const double comparison = 2 * (f_new - f_old) / (alpha * mu);
+    if (std::isfinite(f_new) && comparison >= 0 && !g_new.allFinite()) {
+      // A finite, lower loss with a broken gradient: accepting it would make
+      // every later direction NaN (and every step fail), rejecting it would
+      // hide the defect. Stop at the last good point and say why.
+      monitor.NumericalFailure(it);
+      break;
+    }
     if (std::isfinite(f_new) && comparison >= 0) {
       success = true;
       ++n_success;
@@ -67,7 +82,9 @@ TrainingSummary ScgOptimizer::Optimize(const DifferentiableFunction& f, Eigen::V
       monitor.NumericalFailure(it);
       break;
     }
-    if (!monitor.Record(it, f_now, g.lpNorm<Eigen::Infinity>(), w)) break;
+    // A rejected step leaves w where it was: it is not progress, nor a sign
+    // of convergence (beta grows until a step succeeds or reaches kBetaMax).
+    if (!monitor.Record(it, f_now, g.lpNorm<Eigen::Infinity>(), w, success)) break;
     if (!std::isfinite(comparison) || comparison < 0.25) beta = std::min(4.0 * beta, kBetaMax);
     if (comparison > 0.75) beta = std::max(0.5 * beta, kBetaMin);
     if (beta >= kBetaMax) {  // no step can decrease the loss any more

@@ -79,9 +79,11 @@ TrainingSummary TrainWithRestarts(const DifferentiableFunction& train,
     OptimizerOptions oo = options.optimizer_options;
     oo.seed = seed;
     TrainingSummary s = optimizer->Optimize(train, trial, validation, oo);
-    const double score = validation ? s.best_validation_loss : s.final_loss;
-    // Strictly better only, so the earliest restart wins ties (reproducible).
-    if (best_w.size() == 0 || (std::isfinite(score) && score < best_score)) {
+    // A diverged restart (non-finite score) ranks last, so any finite one
+    // replaces it; strictly better only, so the earliest restart wins ties.
+    double score = validation ? s.best_validation_loss : s.final_loss;
+    if (!std::isfinite(score)) score = std::numeric_limits<double>::infinity();
+    if (best_w.size() == 0 || score < best_score) {
       best_score = score;
       best = std::move(s);
       best.best_restart = r;

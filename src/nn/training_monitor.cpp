@@ -81,7 +81,7 @@ TrainingMonitor::TrainingMonitor(std::string optimizer, const DifferentiableFunc
 }
 
 bool TrainingMonitor::Record(int iteration, double loss, double grad_max_norm,
-                             const Eigen::VectorXd& w) {
+                             const Eigen::VectorXd& w, bool moved) {
   summary_.iterations = iteration;
   IterationRecord rec;
   rec.iteration = iteration;
@@ -93,7 +93,7 @@ bool TrainingMonitor::Record(int iteration, double loss, double grad_max_norm,
     summary_.termination = Termination::kNumericalFailure;
     go_on = false;
   }
-  if (go_on && validation_ && iteration % options_.validation_every == 0) {
+  if (go_on && moved && validation_ && iteration % options_.validation_every == 0) {
     rec.validation_loss = validation_->Evaluate(w);
     // Ties do not count as improvement, so a flat validation loss still ends.
     if (rec.validation_loss < summary_.best_validation_loss ||
@@ -112,13 +112,13 @@ bool TrainingMonitor::Record(int iteration, double loss, double grad_max_norm,
   }
   summary_.history.push_back(rec);
   if (!go_on) return false;
-  if (grad_max_norm <= options_.gradient_tolerance) {
+  if (moved && grad_max_norm <= options_.gradient_tolerance) {
     summary_.termination = Termination::kGradientTolerance;
     return false;
   }
-  recent_losses_.push_back(loss);
+  if (moved) recent_losses_.push_back(loss);
   if (recent_losses_.size() > 11) recent_losses_.pop_front();
-  if (recent_losses_.size() == 11) {
+  if (moved && recent_losses_.size() == 11) {
     const double change = std::abs(recent_losses_.front() - loss);
     if (change <= options_.function_tolerance * std::max(std::abs(loss), 1e-300)) {
       summary_.termination = Termination::kFunctionTolerance;

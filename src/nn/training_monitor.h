@@ -20,7 +20,11 @@ class TrainingMonitor {
   // Reports that iteration `iteration` ended at w with training loss `loss`;
   // grad_max_norm is the max-norm of the gradient there (NaN if unknown).
   // Returns false when training must stop (termination() says why).
-  bool Record(int iteration, double loss, double grad_max_norm, const Eigen::VectorXd& w);
+  // moved = false reports a rejected step (w unchanged since the last
+  // record): it counts toward max_iterations and reaches the callback, but is
+  // neither validated nor counted toward patience or the tolerance tests.
+  bool Record(int iteration, double loss, double grad_max_norm, const Eigen::VectorXd& w,
+              bool moved = true);
   // Stops with kNumericalFailure (a non-finite loss) after `iteration`.
   void NumericalFailure(int iteration);
   // Records convergence detected by the optimizer itself (e.g. zero gradient).

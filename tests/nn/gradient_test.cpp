@@ -1,7 +1,12 @@
 // Hand-derived gradients against central finite differences.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "nn/function.h"
+#include "nn/optimizer.h"
+#include "util/error.h"
 #include "nn/mdn.h"
 #include "nn/mlp.h"
 #include "nn/random.h"
@@ -85,6 +90,57 @@ TEST(Gradient, RunTimeCheckRejectsAWrongGradient) {
   Eigen::VectorXd w(2);
   w << 1, -2;
   EXPECT_FALSE(CheckGradient(wrong, w).ok);
+}
+
+// f(w) = ||w||^2 with a gradient (or loss) that the test can spoil.
+class Spoilt : public DifferentiableFunction {
+ public:
+  enum What { kNanGradientEntry, kNanLoss, kShortGradient };
+  explicit Spoilt(What what) : what_(what) {}
+  int num_parameters() const override { return 3; }
+  double Evaluate(const Eigen::VectorXd& w) const override {
+    return what_ == kNanLoss ? std::numeric_limits<double>::quiet_NaN() : w.squaredNorm();
+  }
+  double EvaluateWithGradient(const Eigen::VectorXd& w, Eigen::VectorXd* g) const override {
+    *g = 2 * w;
+    if (what_ == kNanGradientEntry) (*g)[1] = std::numeric_limits<double>::quiet_NaN();
+    if (what_ == kShortGradient) g->conservativeResize(2);
+    return Evaluate(w);
+  }
+
+ private:
+  What what_;
+};
+
+TEST(Gradient, CheckRejectsANanGradientEntry) {
+  Eigen::VectorXd w(3);
+  w << 0.5, -1, 2;
+  GradientCheckResult r = CheckGradient(Spoilt(Spoilt::kNanGradientEntry), w);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.worst_index, 1);
+  EXPECT_FALSE(std::isfinite(r.max_rel_error));
+}
+
+TEST(Gradient, CheckRejectsANanLoss) {
+  Eigen::VectorXd w(3);
+  w << 0.5, -1, 2;
+  EXPECT_FALSE(CheckGradient(Spoilt(Spoilt::kNanLoss), w).ok);
+}
+
+TEST(Gradient, CheckRejectsAGradientOfTheWrongSize) {
+  Eigen::VectorXd w(3);
+  w << 0.5, -1, 2;
+  EXPECT_FALSE(CheckGradient(Spoilt(Spoilt::kShortGradient), w).ok);
+}
+
+TEST(Gradient, RunTimeCheckRejectsANanGradient) {
+  OptimizerOptions o;
+  o.max_iterations = 5;
+  o.check_gradient = true;
+  Spoilt f(Spoilt::kNanGradientEntry);
+  Eigen::VectorXd w(3);
+  w << 0.5, -1, 2;
+  EXPECT_THROW(MakeOptimizer(OptimizerType::kRprop)->Optimize(f, w, nullptr, o), Error);
 }
 
 }  // namespace

@@ -53,20 +53,39 @@ TEST(Regularisation, SharedScaleKeepsRelativeSizes) {
   EXPECT_NEAR(z.colwise().mean().norm(), 0.0, 1e-12);
 }
 
-TEST(Regularisation, EstimateErrorIsTheMostProbableKernelsError) {
+TEST(Regularisation, EstimateErrorIsTheMostProbableKernelsErrorInRawUnits) {
   std::mt19937_64 rng(5);
   Mdn mdn(3, 4, 3, 2);
   Eigen::MatrixXd x = RandomMatrix(25, 3, rng), t = RandomMatrix(25, 2, rng);
+  t.col(1) *= 10;  // columns of different scale: standardised and raw errors rank differently
   TrainOptions o;
   o.optimizer = OptimizerType::kScg;
   o.optimizer_options.max_iterations = 20;
   TrainMdn(mdn, x, t, Eigen::MatrixXd(), Eigen::MatrixXd(), o);
   MdnEstimateError e(mdn, mdn.input_standardizer().Apply(x), mdn.target_standardizer().Apply(t));
-  const Eigen::MatrixXd d =
-      mdn.target_standardizer().Apply(mdn.PredictMostProbable(x)) - mdn.target_standardizer().Apply(t);
-  EXPECT_NEAR(e.Evaluate(mdn.parameters()), d.squaredNorm(), 1e-9);
+  const double raw_mse = (mdn.PredictMostProbable(x) - t).rowwise().squaredNorm().mean();
+  EXPECT_NEAR(e.Evaluate(mdn.parameters()), raw_mse, 1e-9 * raw_mse);
   Eigen::VectorXd g;
   EXPECT_THROW(e.EvaluateWithGradient(mdn.parameters(), &g), Error);
+}
+
+TEST(Regularisation, EarlyStoppingScoresTheEstimateAsGridSelectionDoes) {
+  // The best validation score that TrainMdn reports is the raw mean squared
+  // error of the estimate of the network it keeps: the number the bank's grid
+  // selection compares across grid points.
+  std::mt19937_64 rng(9);
+  Mdn mdn(3, 5, 3, 2);
+  Eigen::MatrixXd x = RandomMatrix(40, 3, rng), t = RandomMatrix(40, 2, rng);
+  Eigen::MatrixXd xv = RandomMatrix(15, 3, rng), tv = RandomMatrix(15, 2, rng);
+  t.col(0) *= 30;
+  tv.col(0) *= 30;
+  TrainOptions o;
+  o.optimizer = OptimizerType::kScg;
+  o.optimizer_options.max_iterations = 40;
+  o.validate_estimate = true;
+  const TrainingSummary s = TrainMdn(mdn, x, t, xv, tv, o);
+  const double raw_mse = (mdn.PredictMostProbable(xv) - tv).rowwise().squaredNorm().mean();
+  EXPECT_NEAR(s.best_validation_loss, raw_mse, 1e-9 * raw_mse);
 }
 
 TEST(Regularisation, TrainMdnAppliesTheSigmaFloorAndRejectsBadOptions) {
