@@ -5,6 +5,8 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "util/archive.h"
 
@@ -31,6 +33,18 @@ class FeatureExtractor {
   // Writes kind-specific fields; LoadFeatureExtractor reads them back.
   virtual void Save(ArchiveWriter& out) const = 0;
 };
+
+// What to build: the registered extractor `name` with `components` outputs
+// for images of height x width pixels.
+struct FeatureSpec {
+  std::string name = "pca";
+  int components = 30;
+  int height = 0, width = 0;
+};
+// Registered names with a one-line description each, for --help.
+std::vector<std::pair<std::string, std::string>> FeatureExtractorNames();
+// An unfitted extractor; throws Error naming the known ones for an unknown name.
+std::unique_ptr<FeatureExtractor> MakeFeatureExtractor(const FeatureSpec& spec);
 
 // Writes name() then the extractor's fields into a child archive "extractor".
 void SaveFeatureExtractor(const FeatureExtractor& fe, ArchiveWriter& out);
