@@ -2,11 +2,17 @@
 #   make test       set up, configure, build, run every test (CTest)
 #   make reproduce  set up, build, run the main job (grasptune reproduce)
 #   make bench      set up, build, run the benchmarks
+#   make test-sanitize  the suite under ASan+UBSan, the threaded tests under TSan
+#   make fuzz [FUZZ_SECONDS=N]  every libFuzzer harness in fuzz/ for N s each
 BUILD ?= build
 JOBS ?= $(shell nproc)
 OUT ?= out
 
-.PHONY: all setup configure build test reproduce bench clean
+FUZZ_SECONDS ?= 60
+# The tests that run threads (generator, bank training, estimation, PCA).
+TSAN_TESTS ?= Generator|Bank|Estimate|Thread|Parallel|Concurrent|Pca|Hog
+
+.PHONY: all setup configure build test reproduce bench clean test-sanitize fuzz
 
 all: build
 
@@ -28,5 +34,25 @@ reproduce: build
 bench: build
 	./$(BUILD)/grasptune_bench
 
+# clang + LLVM's OpenMP for the sanitizer builds: its Archer tool tells
+# ThreadSanitizer about OpenMP's own synchronisation (libgomp cannot).
+SAN_CMAKE = -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
+
+test-sanitize:
+	@GRASPTUNE_WITH_CLANG=1 bash scripts/setup
+	@cmake -S . -B build-asan $(SAN_CMAKE) -DGRASPTUNE_SANITIZE=address,undefined > build-asan.configure.log 2>&1 || { cat build-asan.configure.log; exit 1; }
+	@cmake --build build-asan -j $(JOBS)
+	cd build-asan && UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS) --timeout 1800
+	@cmake -S . -B build-tsan $(SAN_CMAKE) -DGRASPTUNE_SANITIZE=thread > build-tsan.configure.log 2>&1 || { cat build-tsan.configure.log; exit 1; }
+	@cmake --build build-tsan -j $(JOBS)
+	cd build-tsan && OMP_TOOL_LIBRARIES=$$(clang -print-file-name=libarcher.so) TSAN_OPTIONS=halt_on_error=1 \
+	  ctest --output-on-failure -j $(JOBS) --timeout 1800 -R '$(TSAN_TESTS)'
+
+fuzz:
+	@GRASPTUNE_WITH_CLANG=1 bash scripts/setup
+	@cmake -S . -B build-fuzz $(SAN_CMAKE) -DGRASPTUNE_FUZZ=ON -DGRASPTUNE_TESTS=OFF > build-fuzz.configure.log 2>&1 || { cat build-fuzz.configure.log; exit 1; }
+	@cmake --build build-fuzz -j $(JOBS) --target fuzz_archive fuzz_hdf5 fuzz_gltf fuzz_png fuzz_options
+	@bash scripts/fuzz build-fuzz $(FUZZ_SECONDS)
+
 clean:
-	rm -rf $(BUILD) $(BUILD).configure.log
+	rm -rf $(BUILD) $(BUILD).configure.log build-asan build-tsan build-fuzz *.configure.log
