@@ -52,6 +52,16 @@ elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   add_compile_options(-march=x86-64-v3)
 endif()
 
+# The int16 projection kernels: one file per instruction set, each built for
+# just that set and chosen at run time (src/bank/projection_kernel_choice.h).
+# The 256-bit ones are kept free of AVX-512 even in a native build.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set(kernel_dir ${CMAKE_SOURCE_DIR}/src/bank)
+  set_source_files_properties(${kernel_dir}/projection_kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-mno-avx512f")
+  set_source_files_properties(${kernel_dir}/projection_kernel_avxvnni.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mavxvnni;-mno-avx512f")
+  set_source_files_properties(${kernel_dir}/projection_kernel_avx512bw.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bw")
+  set_source_files_properties(${kernel_dir}/projection_kernel_avx512vnni.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512vnni")
+endif()
 configure_file(src/util/version.h.in ${CMAKE_BINARY_DIR}/generated/util/version.h @ONLY)
 
 # One static library per stage of the data flow. Sources are every .cpp in

@@ -8,7 +8,7 @@ std::string ProjectionKernelToString(ProjectionKernel k) {
   switch (k) {
     case ProjectionKernel::kAuto: return "auto";
     case ProjectionKernel::kFloat: return "float";
-    case ProjectionKernel::kInteger: return "int16-vnni";
+    case ProjectionKernel::kInteger: return "int16";
   }
   return "unknown";
 }
@@ -19,8 +19,9 @@ ImageProjector::ImageProjector(const FeatureExtractor& fe, ProjectionKernel kern
     folded_ = true;
     basis_t_ = (pca->basis().transpose() / 255.0f);
     offset_ = (pca->basis() * pca->mean()).transpose();
-    if (kernel != ProjectionKernel::kFloat && IntegerProjectionAvailable()) {
+    if (kernel != ProjectionKernel::kFloat) {
       kernel_ = ProjectionKernel::kInteger;
+      int16_kernel_ = ActiveInt16Kernel();
       quantized_ = QuantizeBasis(pca->basis(), pca->mean());
     }
   }
@@ -28,7 +29,7 @@ ImageProjector::ImageProjector(const FeatureExtractor& fe, ProjectionKernel kern
 
 void ImageProjector::Project(const uint8_t* images, int n, float* features, std::vector<float>& scratch) const {
   if (kernel_ == ProjectionKernel::kInteger) {
-    ProjectQuantized(quantized_, images, n, features);
+    ProjectQuantized(quantized_, images, n, features, int16_kernel_);
     return;
   }
   const size_t count = size_t(n) * pixels_;

@@ -2,23 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
+#include <string>
 
 #include "util/error.h"
-
-#if defined(__AVX512VNNI__) && defined(__AVX512BW__)
-#include <immintrin.h>
-#define GT_HAVE_VNNI 1
-#else
-#define GT_HAVE_VNNI 0
-#endif
 
 namespace grasptune {
 
 namespace {
 // Pixels enter the kernel centred, p - 128 in [-128, 127]: half the range of
 // p, so twice the scale fits under the overflow bound.
-constexpr int64_t kPixelCentre = 128, kPixelMax = 128;
+constexpr int64_t kPixelCentre = int16::kPixelCentre, kPixelMax = 128;
 }  // namespace
 
 QuantizedBasis QuantizeBasis(const Eigen::Ref<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic,
@@ -34,6 +30,7 @@ QuantizedBasis QuantizeBasis(const Eigen::Ref<const Eigen::Matrix<float, Eigen::
   q.dequant.assign(q.dims, 0.0);
   q.offset.assign(q.dims, 0.0);
   q.bound.assign(q.dims, 0);
+  q.centring.assign(q.dims, 0);
   constexpr double kMaxSum = double(std::numeric_limits<int32_t>::max());
   for (int d = 0; d < q.dims; ++d) {
     const auto row = basis.row(d).cast<double>();
@@ -53,6 +50,7 @@ QuantizedBasis QuantizeBasis(const Eigen::Ref<const Eigen::Matrix<float, Eigen::
       if (kPixelMax * abs_q <= std::numeric_limits<int32_t>::max()) break;
     }
     q.bound[d] = kPixelMax * abs_q;
+    q.centring[d] = int32_t(kPixelCentre * sum_q);
     q.dequant[d] = 1.0 / (255.0 * scale);
     // sum q p = sum q (p - 128) + 128 sum q: the centring goes into the offset.
     q.offset[d] -= kPixelCentre * double(sum_q) * q.dequant[d];
@@ -66,123 +64,130 @@ QuantizedBasis QuantizeBasis(const Eigen::Ref<const Eigen::Matrix<float, Eigen::
   return q;
 }
 
-#if GT_HAVE_VNNI
 namespace {
 
-constexpr int kG = kProjectionGroup;
+struct KernelEntry {
+  Int16Kernel id;
+  const char* name;
+  int16::SumsFn fn;
+};
 
-// Chunks [k0, k1) of I images against one group's kG components, adding to
-// the I x kG int32 vectors in `sums`. One function with local accumulators,
-// so that they live in registers (24 for I = 4) through the loop.
-template <int I>
-[[gnu::noinline]] void GroupChunks(const int16_t* __restrict w, const uint8_t* __restrict images, int pixels, int k0,
-                                   int k1, __m512i* __restrict sums) {
-  const __m512i centre = _mm512_set1_epi16(int16_t(kPixelCentre));
-  __m512i acc[I][kG];
-#pragma GCC unroll 8
-  for (int i = 0; i < I; ++i)
-#pragma GCC unroll 8
-    for (int c = 0; c < kG; ++c) acc[i][c] = _mm512_load_si512(sums + i * kG + c);
-  for (int k = k0; k < k1; ++k) {
-    __m512i p[I];
-#pragma GCC unroll 8
-    for (int i = 0; i < I; ++i)
-      p[i] = _mm512_sub_epi16(_mm512_cvtepu8_epi16(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(
-                                  images + size_t(i) * pixels + size_t(k) * kProjectionChunk))),
-                              centre);
-    const int16_t* wk = w + size_t(k) * kG * kProjectionChunk;
-#pragma GCC unroll 8
-    for (int c = 0; c < kG; ++c) {
-      __m512i wc = _mm512_loadu_si512(wk + c * kProjectionChunk);
-      // Keep the weights in a register for all I images: as a memory operand
-      // of every vpdpwssd the loads, not the multiplies, would set the pace.
-      __asm__("" : "+v"(wc));
-#pragma GCC unroll 8
-      for (int i = 0; i < I; ++i) acc[i][c] = _mm512_dpwssd_epi32(acc[i][c], p[i], wc);
-    }
-  }
-#pragma GCC unroll 8
-  for (int i = 0; i < I; ++i)
-#pragma GCC unroll 8
-    for (int c = 0; c < kG; ++c) _mm512_store_si512(sums + i * kG + c, acc[i][c]);
+// In the order of preference when the CPU has several. AVX512-VNNI does in
+// one instruction what AVX-512BW does in two; the 256-bit kernels come after
+// the 512-bit ones (measured on Zen 5: see README.md, "Speed").
+constexpr KernelEntry kKernels[] = {
+#if defined(__x86_64__)
+    {Int16Kernel::kAvx512Vnni, "avx512vnni", &int16::SumsAvx512Vnni},
+    {Int16Kernel::kAvx512Bw, "avx512bw", &int16::SumsAvx512Bw},
+    {Int16Kernel::kAvxVnni, "avxvnni", &int16::SumsAvxVnni},
+    {Int16Kernel::kAvx2, "avx2", &int16::SumsAvx2},
+#endif
+    {Int16Kernel::kReference, "reference", &int16::SumsReference},
+};
+
+const KernelEntry* Find(Int16Kernel k) {
+  for (const auto& e : kKernels)
+    if (e.id == k) return &e;
+  return nullptr;
 }
 
-// The last, partial chunk. Masked loads: the bytes past the last image may
-// not be readable; the padding lanes become -128 but meet zero weights.
-template <int I>
-void GroupTail(const int16_t* w, const uint8_t* images, int pixels, __m512i* sums) {
-  const int full = pixels / kProjectionChunk, tail = pixels % kProjectionChunk;
-  if (tail == 0) return;
-  const __mmask32 mask = (__mmask32(1) << tail) - 1;
-  const __m512i centre = _mm512_set1_epi16(int16_t(kPixelCentre));
-  const int16_t* wk = w + size_t(full) * kG * kProjectionChunk;
-  for (int i = 0; i < I; ++i) {
-    const __m512i p = _mm512_sub_epi16(
-        _mm512_cvtepu8_epi16(_mm256_maskz_loadu_epi8(mask, images + size_t(i) * pixels + full * kProjectionChunk)),
-        centre);
-    for (int c = 0; c < kG; ++c)
-      sums[i * kG + c] = _mm512_dpwssd_epi32(sums[i * kG + c], p, _mm512_loadu_si512(wk + c * kProjectionChunk));
+std::string NameList(bool supported_only) {
+  std::string s;
+  for (Int16Kernel k : kAllInt16Kernels) {
+    if (supported_only && !Int16KernelSupported(k)) continue;
+    if (!s.empty()) s += ", ";
+    s += Int16KernelName(k);
   }
-}
-
-// I images x one group: exact int32 dot products into acc_out[i * stride + c].
-template <int I>
-void GroupBlock(const int16_t* w, int pixels, const uint8_t* images, int32_t* acc_out, int stride) {
-  alignas(64) __m512i sums[I * kG];
-  for (auto& v : sums) v = _mm512_setzero_si512();
-  GroupChunks<I>(w, images, pixels, 0, pixels / kProjectionChunk, sums);
-  GroupTail<I>(w, images, pixels, sums);
-  for (int i = 0; i < I; ++i)
-    for (int c = 0; c < kG; ++c) {
-      // Through memory, not _mm512_reduce_add_epi32, which trips GCC 12's
-      // -Wuninitialized on its own headers; it runs once per pass.
-      alignas(64) int32_t lanes[16];
-      _mm512_store_si512(lanes, sums[i * kG + c]);
-      int32_t total = 0;
-      for (int32_t v : lanes) total += v;
-      acc_out[i * stride + c] = total;
-    }
-}
-
-template <int I>
-void ImageBlock(const QuantizedBasis& q, const uint8_t* images, float* features) {
-  alignas(64) int32_t acc[I * kG];
-  for (int g = 0; g < q.groups; ++g) {
-    GroupBlock<I>(q.packed.data() + size_t(g) * q.chunks * kG * kProjectionChunk, q.pixels, images,
-                     acc, kG);
-    const int d0 = g * kG, d1 = std::min(q.dims, d0 + kG);
-    for (int i = 0; i < I; ++i)
-      for (int d = d0; d < d1; ++d)
-        features[size_t(i) * q.dims + d] = float(double(acc[i * kG + d - d0]) * q.dequant[d] - q.offset[d]);
-  }
+  return s;
 }
 
 }  // namespace
-#endif
 
-bool IntegerProjectionAvailable() {
-#if GT_HAVE_VNNI
-  static const bool ok = __builtin_cpu_supports("avx512vnni") && __builtin_cpu_supports("avx512bw");
-  return ok;
-#else
+const char* Int16KernelName(Int16Kernel k) {
+  switch (k) {
+    case Int16Kernel::kReference: return "reference";
+    case Int16Kernel::kAvx2: return "avx2";
+    case Int16Kernel::kAvx512Bw: return "avx512bw";
+    case Int16Kernel::kAvx512Vnni: return "avx512vnni";
+    case Int16Kernel::kAvxVnni: return "avxvnni";
+  }
+  return "unknown";
+}
+
+bool Int16KernelSupported(Int16Kernel k) {
+  if (Find(k) == nullptr) return false;
+#if defined(__x86_64__)
+  // __builtin_cpu_supports also asks the OS (XGETBV) whether it saves the
+  // ymm / zmm state, not only the CPU.
+  switch (k) {
+    case Int16Kernel::kReference: return true;
+    case Int16Kernel::kAvx2: return __builtin_cpu_supports("avx2");
+    case Int16Kernel::kAvx512Bw: return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw");
+    case Int16Kernel::kAvx512Vnni:
+      return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+             __builtin_cpu_supports("avx512vnni");
+    case Int16Kernel::kAvxVnni: return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("avxvnni");
+  }
   return false;
+#else
+  return k == Int16Kernel::kReference;
 #endif
 }
 
-void ProjectQuantized(const QuantizedBasis& q, const uint8_t* images, int n, float* features) {
-  GT_CHECK(IntegerProjectionAvailable());
-#if GT_HAVE_VNNI
-  int i = 0;
-  for (; i + 4 <= n; i += 4) ImageBlock<4>(q, images + size_t(i) * q.pixels, features + size_t(i) * q.dims);
-  switch (n - i) {
-    case 3: ImageBlock<3>(q, images + size_t(i) * q.pixels, features + size_t(i) * q.dims); break;
-    case 2: ImageBlock<2>(q, images + size_t(i) * q.pixels, features + size_t(i) * q.dims); break;
-    case 1: ImageBlock<1>(q, images + size_t(i) * q.pixels, features + size_t(i) * q.dims); break;
-    default: break;
+Int16Kernel SelectInt16Kernel(const char* forced) {
+  if (forced == nullptr || *forced == '\0') {
+    for (const auto& e : kKernels)
+      if (Int16KernelSupported(e.id)) return e.id;
+    return Int16Kernel::kReference;
   }
-#else
-  (void)q, (void)images, (void)n, (void)features;
-#endif
+  for (Int16Kernel k : kAllInt16Kernels) {
+    if (std::strcmp(forced, Int16KernelName(k)) != 0) continue;
+    if (!Int16KernelSupported(k))
+      Fail("GRASPTUNE_KERNEL={}: this CPU (or build) lacks that kernel; the ones it runs: {}", forced,
+           NameList(true));
+    return k;
+  }
+  Fail("GRASPTUNE_KERNEL={}: no such kernel; the kernels are {} (this CPU runs {})", forced, NameList(false),
+       NameList(true));
+}
+
+Int16Kernel ActiveInt16Kernel() {
+  static const Int16Kernel k = SelectInt16Kernel(std::getenv("GRASPTUNE_KERNEL"));
+  return k;
+}
+
+const char* ProjectionKernelName() { return Int16KernelName(ActiveInt16Kernel()); }
+
+void ProjectQuantized(const QuantizedBasis& q, const uint8_t* images, int n, float* features) {
+  ProjectQuantized(q, images, n, features, ActiveInt16Kernel());
+}
+
+void ProjectQuantized(const QuantizedBasis& q, const uint8_t* images, int n, float* features, Int16Kernel kernel) {
+  const KernelEntry* e = Find(kernel);
+  GT_CHECK(e != nullptr && Int16KernelSupported(kernel));
+  const int16::PackedBasis view{q.packed.data(), q.pixels, q.chunks, q.groups};
+  const int padded = q.groups * kProjectionGroup;
+  // Blocks of 4 images (the most any kernel takes in one pass): the sums of
+  // a block fit on the stack for the usual dimensions.
+  constexpr int kBlock = 4, kStackDims = 64;
+  alignas(64) int32_t stack_sums[kBlock * kStackDims];
+  std::vector<int32_t> heap_sums;
+  int32_t* sums = stack_sums;
+  if (padded > kStackDims) {
+    heap_sums.resize(size_t(kBlock) * padded);
+    sums = heap_sums.data();
+  }
+  for (int i0 = 0; i0 < n; i0 += kBlock) {
+    const int m = std::min(kBlock, n - i0);
+    e->fn(view, images + size_t(i0) * q.pixels, m, sums);
+    // One conversion, here, for every kernel: the floats depend only on the
+    // integer sums. Centring modulo 2^32 gives the exact centred sum.
+    for (int i = 0; i < m; ++i)
+      for (int d = 0; d < q.dims; ++d) {
+        const auto centred = int32_t(uint32_t(sums[size_t(i) * padded + d]) - uint32_t(q.centring[d]));
+        features[size_t(i0 + i) * q.dims + d] = float(double(centred) * q.dequant[d] - q.offset[d]);
+      }
+  }
 }
 
 }  // namespace grasptune

@@ -1,11 +1,14 @@
 #pragma once
 // The PCA projection x = B (p / 255 - m) of 8-bit images in integers: the
 // basis is quantised to int16 with one scale per component, the pixels are
-// widened to int16, and AVX512-VNNI's vpdpwssd does 32 multiply-adds per
-// instruction into int32 accumulators. Integer sums are exact, so an image's
-// features do not depend on how images are blocked, batched or threaded.
+// widened to int16 and multiplied into int32 accumulators by one of several
+// kernels chosen at run time (bank/projection_kernel_choice.h: AVX2's
+// vpmaddwd, AVX512-VNNI's vpdpwssd, ..., or portable C++). Integer sums are
+// exact, so an image's features do not depend on how images are blocked,
+// batched or threaded, nor on the kernel or the CPU.
 //
-// Pixels enter centred, p - 128, and the centring is folded into the offset.
+// Pixels are centred, p - 128, and the centring is folded into the offset;
+// the kernels sum w p modulo 2^32 and 128 sum w is subtracted after.
 // The scale of component d is the largest for which no int32 accumulator can
 // overflow: every partial sum is bounded by 128 * sum_i |q_d,i|, and that
 // bound is held below 2^31 (and |q_d,i| below 2^15). With a 13,230-pixel
@@ -16,12 +19,15 @@
 
 #include <Eigen/Core>
 
+#include "bank/projection_kernel_choice.h"
+#include "bank/projection_kernel_isa.h"
+
 namespace grasptune {
 
 // Components are packed in groups that one micro-kernel pass keeps in
-// registers (kGroup components x up to 4 images of zmm accumulators).
-inline constexpr int kProjectionGroup = 6;
-inline constexpr int kProjectionChunk = 32;  // int16 lanes of one zmm
+// registers (kGroup components x up to 4 images of accumulators).
+inline constexpr int kProjectionGroup = int16::kGroup;
+inline constexpr int kProjectionChunk = int16::kChunk;  // int16 lanes of one zmm
 
 struct QuantizedBasis {
   int pixels = 0, dims = 0;
@@ -33,6 +39,7 @@ struct QuantizedBasis {
   std::vector<double> dequant;  // dims: 1 / (255 * scale_d)
   std::vector<double> offset;   // dims: (B m)_d - 128 sum_i q_d,i * dequant_d
   std::vector<int64_t> bound;   // dims: 128 * sum_i |q_d,i|, < 2^31
+  std::vector<int32_t> centring;  // dims: 128 * sum_i q_d,i (|.| <= bound)
 };
 
 // basis: D x P (rows are components), mean: P, in the 0..1 pixel scale.
@@ -40,11 +47,10 @@ QuantizedBasis QuantizeBasis(const Eigen::Ref<const Eigen::Matrix<float, Eigen::
                                                                   Eigen::RowMajor>>& basis,
                              const Eigen::Ref<const Eigen::VectorXf>& mean);
 
-// Whether this build has the integer kernel and this CPU can run it.
-bool IntegerProjectionAvailable();
-
-// images: n * pixels bytes, contiguous; features: n x dims row-major.
-// Requires IntegerProjectionAvailable().
+// images: n * pixels bytes, contiguous; features: n x dims row-major. With
+// this process's kernel (ActiveInt16Kernel()) or a given one, which must be
+// supported; the bytes are the same either way.
 void ProjectQuantized(const QuantizedBasis& q, const uint8_t* images, int n, float* features);
+void ProjectQuantized(const QuantizedBasis& q, const uint8_t* images, int n, float* features, Int16Kernel kernel);
 
 }  // namespace grasptune

@@ -58,12 +58,9 @@ Eigen::MatrixXd Reference(const Pca& pca, const std::vector<uint8_t>& images, in
   return x;
 }
 
-class IntegerProjection : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (!IntegerProjectionAvailable()) GTEST_SKIP() << "CPU or build lacks AVX512-VNNI";
-  }
-};
+// With this process's kernel (the best the CPU has, or GRASPTUNE_KERNEL's):
+// they run on every CPU. projection_kernels_test.cpp compares the kernels.
+class IntegerProjection : public ::testing::Test {};
 
 // The paper's image size (13,230 pixels, not a multiple of 32: the masked
 // tail is exercised) and D = 30 (five register groups).

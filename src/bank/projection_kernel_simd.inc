@@ -1,0 +1,92 @@
+// The SIMD int16 projection, shared by the kernels of each instruction set.
+// Included by projection_kernel_<isa>.cpp inside an unnamed namespace, after
+// the file has defined `struct Isa`:
+//   using V                    the vector type (of int32 accumulators)
+//   kLanes                     int16 lanes of one V (16 or 32)
+//   kImages                    images per pass (accumulators: kImages x kGroup)
+//   kPinWeights                keep each weight vector in a register (see below)
+//   V Zero()
+//   V Pixels(const uint8_t*)   kLanes bytes, widened to int16
+//   V Weights(const int16_t*)  kLanes weights
+//   V Dot(V acc, V p, V w)     acc + pairwise products of p and w, in int32
+//                              lanes that wrap around (modulo 2^32)
+//   int32_t Sum(V)             the sum of the lanes, modulo 2^32
+// Everything here has internal linkage, so nothing built with this file's
+// flags can stand in for code of another file.
+
+constexpr int kParts = kChunk / Isa::kLanes;
+using V = Isa::V;
+
+// Chunks [k0, k1) of I images (image i at images + i * stride) against one
+// group's kGroup components, adding to the I x kGroup vectors in `sums`. One
+// function with local accumulators, so that they live in registers.
+template <int I>
+[[gnu::noinline]] void GroupChunks(const int16_t* __restrict w, const uint8_t* __restrict images, long stride,
+                                   int k0, int k1, V* __restrict sums) {
+  V acc[I][kGroup];
+#pragma GCC unroll 8
+  for (int i = 0; i < I; ++i)
+#pragma GCC unroll 8
+    for (int c = 0; c < kGroup; ++c) acc[i][c] = sums[i * kGroup + c];
+  for (int k = k0; k < k1; ++k) {
+#pragma GCC unroll 2
+    for (int part = 0; part < kParts; ++part) {
+      V p[I];
+#pragma GCC unroll 8
+      for (int i = 0; i < I; ++i) p[i] = Isa::Pixels(images + i * stride + long(k) * kChunk + part * Isa::kLanes);
+      const int16_t* wk = w + long(k) * kGroup * kChunk + part * Isa::kLanes;
+#pragma GCC unroll 8
+      for (int c = 0; c < kGroup; ++c) {
+        V wc = Isa::Weights(wk + c * kChunk);
+        // Keep the weights in a register for all I images: as a memory
+        // operand of every product the loads, not the multiplies, would set
+        // the pace (where there are registers enough for it).
+        if constexpr (Isa::kPinWeights) __asm__("" : "+v"(wc));
+#pragma GCC unroll 8
+        for (int i = 0; i < I; ++i) acc[i][c] = Isa::Dot(acc[i][c], p[i], wc);
+      }
+      // Each accumulator in a register after each part of a chunk: left to
+      // itself, GCC adds the parts' products first and keeps the
+      // accumulators on the stack.
+      if constexpr (kParts > 1)
+#pragma GCC unroll 8
+        for (int i = 0; i < I; ++i)
+#pragma GCC unroll 8
+          for (int c = 0; c < kGroup; ++c) __asm__("" : "+v"(acc[i][c]));
+    }
+  }
+#pragma GCC unroll 8
+  for (int i = 0; i < I; ++i)
+#pragma GCC unroll 8
+    for (int c = 0; c < kGroup; ++c) sums[i * kGroup + c] = acc[i][c];
+}
+
+// I images x every group.
+template <int I>
+void ImageBlock(const PackedBasis& q, const uint8_t* images, int32_t* sums) {
+  const int full = q.pixels / kChunk, tail = q.pixels % kChunk, dims = q.groups * kGroup;
+  // The last, partial chunk goes through a copy: the bytes past the last
+  // image may not be readable. Its padding meets zero weights.
+  alignas(64) uint8_t last[I][kChunk];
+  if (tail)
+    for (int i = 0; i < I; ++i)
+      for (int j = 0; j < kChunk; ++j) last[i][j] = j < tail ? images[long(i) * q.pixels + full * kChunk + j] : 0;
+  for (int g = 0; g < q.groups; ++g) {
+    const int16_t* w = q.packed + long(g) * q.chunks * kGroup * kChunk;
+    alignas(64) V s[I * kGroup];
+    for (auto& v : s) v = Isa::Zero();
+    GroupChunks<I>(w, images, q.pixels, 0, full, s);
+    if (tail) GroupChunks<I>(w + long(full) * kGroup * kChunk, &last[0][0], kChunk, 0, 1, s);
+    for (int i = 0; i < I; ++i)
+      for (int c = 0; c < kGroup; ++c) sums[long(i) * dims + g * kGroup + c] = Isa::Sum(s[i * kGroup + c]);
+  }
+}
+
+// Blocks of I images, then the rest with smaller blocks.
+template <int I>
+void Run(const PackedBasis& q, const uint8_t* images, int n, int32_t* sums) {
+  const int dims = q.groups * kGroup;
+  for (; n >= I; n -= I, images += long(I) * q.pixels, sums += long(I) * dims) ImageBlock<I>(q, images, sums);
+  if constexpr (I > 1)
+    if (n > 0) Run<I - 1>(q, images, n, sums);
+}
