@@ -62,6 +62,17 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set_source_files_properties(${kernel_dir}/projection_kernel_avx512bw.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bw")
   set_source_files_properties(${kernel_dir}/projection_kernel_avx512vnni.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512vnni")
 endif()
+# The check that the CPU has the baseline, built below it and linked into every
+# executable (an object, so that its constructor is never left out).
+add_library(gt_cpu_check OBJECT src/cpu_baseline_check.cpp)
+target_include_directories(gt_cpu_check PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(gt_cpu_check PRIVATE grasptune_warnings)
+if(GRASPTUNE_NATIVE)
+  target_compile_definitions(gt_cpu_check PRIVATE GRASPTUNE_NATIVE_BUILD)
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_compile_options(gt_cpu_check PRIVATE -march=x86-64 -mtune=generic)
+endif()
+
 configure_file(src/util/version.h.in ${CMAKE_BINARY_DIR}/generated/util/version.h @ONLY)
 
 # One static library per stage of the data flow. Sources are every .cpp in
@@ -81,7 +92,7 @@ function(grasptune_module name)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${name}/*_test.cpp)
   if(tests)
     add_executable(test_${name} ${tests})
-    target_link_libraries(test_${name} PRIVATE gt_${name} GTest::gtest GTest::gtest_main grasptune_warnings)
+    target_link_libraries(test_${name} PRIVATE gt_${name} gt_cpu_check GTest::gtest GTest::gtest_main grasptune_warnings)
     target_compile_definitions(test_${name} PRIVATE
       GRASPTUNE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GRASPTUNE_BINARY_DIR="${CMAKE_BINARY_DIR}")
     gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60
@@ -104,11 +115,11 @@ grasptune_module(experiments DEPS gt_bank)
 grasptune_module(cli DEPS gt_experiments CLI11::CLI11)
 
 add_executable(grasptune src/main.cpp)
-target_link_libraries(grasptune PRIVATE gt_cli grasptune_warnings)
+target_link_libraries(grasptune PRIVATE gt_cli gt_cpu_check grasptune_warnings)
 
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*_bench.cpp)
 if(bench_srcs)
   add_executable(grasptune_bench ${bench_srcs})
-  target_link_libraries(grasptune_bench PRIVATE gt_experiments benchmark::benchmark_main grasptune_warnings)
+  target_link_libraries(grasptune_bench PRIVATE gt_experiments gt_cpu_check benchmark::benchmark_main grasptune_warnings)
   target_compile_definitions(grasptune_bench PRIVATE GRASPTUNE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
