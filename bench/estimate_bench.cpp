@@ -1,16 +1,34 @@
 // BM_Estimate: estimation throughput of the paper's largest bank, 18 modules
 // (2 classes x 9 views; MDN H=9, K=10; forward L=9; D=30) on 135x98 8-bit
 // images. Weights are random: the cost does not depend on their values.
+// The int16 projection kernel in use (GRASPTUNE_KERNEL=<name> forces one) is
+// in the context ("projection_kernel") and in each line's label.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <ctime>
+#include <exception>
 #include <random>
 
 #include "bank/module_bank.h"
+#include "bank/projection_kernel_choice.h"
 #include "features/pca.h"
 
 namespace grasptune {
 namespace {
+
+// Before the benchmarks run: the kernel goes into the report's context, and
+// a bad GRASPTUNE_KERNEL stops here with its message.
+const bool kKernelInContext = [] {
+  try {
+    benchmark::AddCustomContext("projection_kernel", ProjectionKernelName());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "grasptune_bench: %s\n", e.what());
+    std::exit(1);
+  }
+  return true;
+}();
 
 constexpr int kWidth = 98, kHeight = 135, kPixels = kWidth * kHeight, kDims = 30;
 
@@ -65,6 +83,7 @@ void SetCpuPerImage(benchmark::State& state, double cpu_seconds, double images) 
 // A batch of images per call, parallel over image blocks (arg: batch size).
 void BM_Estimate_Batched(benchmark::State& state) {
   const ModuleBank& bank = Bank();
+  state.SetLabel(ProjectionKernelName());
   const size_t n = size_t(state.range(0));
   std::vector<uint8_t> images = RandomImages(n, 3);
   EstimateOptions o;
@@ -85,6 +104,7 @@ BENCHMARK(BM_Estimate_Batched)->Arg(1024)->Arg(8192)->UseRealTime()->Unit(benchm
 // batch size, threads).
 void BM_Estimate_ProjectOnly(benchmark::State& state) {
   const ModuleBank& bank = Bank();
+  state.SetLabel(ProjectionKernelName());
   const size_t n = size_t(state.range(0));
   std::vector<uint8_t> images = RandomImages(n, 3);
   benchmark::DoNotOptimize(bank.Features(images.data(), n, int(state.range(1))).data());
@@ -101,6 +121,7 @@ BENCHMARK(BM_Estimate_ProjectOnly)->Args({1, 1})->Args({1024, 1})->Args({1024, 2
 // One image per call; with ->Threads(2) two callers share the machine.
 void BM_Estimate_Single(benchmark::State& state) {
   const ModuleBank& bank = Bank();
+  state.SetLabel(ProjectionKernelName());
   constexpr size_t kDistinct = 64;
   std::vector<uint8_t> images = RandomImages(kDistinct, 4 + state.thread_index());
   EstimateOptions o;

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "bank/projection_kernel_choice.h"
 #include "cli/cli.h"
 #include "experiments/bank_builder.h"
 #include "experiments/results_files.h"
@@ -39,8 +40,12 @@ void RunEval(const EvalArgs& a) {
   if (!a.json.empty()) {
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& g : ev.groups) rows.push_back(GroupToJson(a.paper, g));
-    nlohmann::json j = {{"version", kVersion}, {"model", a.model},   {"data", a.data},
-                        {"rows", rows},        {"confusion", ConfusionToJson(ev.confusion)},
+    nlohmann::json j = {{"version", kVersion},
+                        {"kernel", ProjectionKernelName()},
+                        {"model", a.model},
+                        {"data", a.data},
+                        {"rows", rows},
+                        {"confusion", ConfusionToJson(ev.confusion)},
                         {"soft_temperature", a.soft > 0 ? nlohmann::json(a.soft) : nlohmann::json(nullptr)}};
     WriteFileAtomic(a.json, j.dump(2) + "\n");
     std::printf("eval: wrote %s\n", a.json.c_str());
