@@ -1,8 +1,10 @@
 // The int16 projection with AVX2: vpmaddwd (16 int16 products summed in
 // pairs into 8 int32) and vpaddd. Built with -mavx2 -mno-avx512f (CMake),
 // so that it is AVX2 code even in a -march=native build on an AVX-512 host.
-// 16 ymm registers: 2 images x 6 components of accumulators, 2 pixel vectors
-// and the products; the weights stay memory operands.
+// The 16 ymm registers hold 2 images x 6 components of accumulators, 2 pixel
+// vectors, one weight vector (each loaded once for both images: with the
+// weights as memory operands the loads set the pace, 30% slower) and the
+// products.
 #if defined(__x86_64__)
 #include <immintrin.h>
 
@@ -18,7 +20,6 @@ namespace {
 struct Isa {
   using V = __m256i;
   static constexpr int kLanes = 16, kImages = 2;
-  static constexpr bool kPinWeights = false;
   static V Zero() { return _mm256_setzero_si256(); }
   static V Pixels(const uint8_t* p) {
     return _mm256_cvtepu8_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));

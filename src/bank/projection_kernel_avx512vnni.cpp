@@ -17,7 +17,6 @@ namespace {
 struct Isa {
   using V = __m512i;
   static constexpr int kLanes = 32, kImages = 4;
-  static constexpr bool kPinWeights = true;
   static V Zero() { return _mm512_setzero_si512(); }
   static V Pixels(const uint8_t* p) {
     return _mm512_cvtepu8_epi16(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));

@@ -2,7 +2,8 @@
 // products summed in pairs into 8 int32 in one instruction), for CPUs with
 // AVX-VNNI but without AVX-512 (Alder Lake and later). Built with -mavxvnni
 // -mno-avx512f (CMake). 2 images x 6 components of accumulators, 2 pixel
-// vectors and one weight vector fill the 16 ymm registers.
+// vectors and one weight vector (loaded once for both images) fill 15 of the
+// 16 ymm registers.
 #if defined(__x86_64__)
 #include <immintrin.h>
 
@@ -18,7 +19,6 @@ namespace {
 struct Isa {
   using V = __m256i;
   static constexpr int kLanes = 16, kImages = 2;
-  static constexpr bool kPinWeights = false;
   static V Zero() { return _mm256_setzero_si256(); }
   static V Pixels(const uint8_t* p) {
     return _mm256_cvtepu8_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));

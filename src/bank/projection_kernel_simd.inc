@@ -4,7 +4,6 @@
 //   using V                    the vector type (of int32 accumulators)
 //   kLanes                     int16 lanes of one V (16 or 32)
 //   kImages                    images per pass (accumulators: kImages x kGroup)
-//   kPinWeights                keep each weight vector in a register (see below)
 //   V Zero()
 //   V Pixels(const uint8_t*)   kLanes bytes, widened to int16
 //   V Weights(const int16_t*)  kLanes weights
@@ -40,8 +39,8 @@ template <int I>
         V wc = Isa::Weights(wk + c * kChunk);
         // Keep the weights in a register for all I images: as a memory
         // operand of every product the loads, not the multiplies, would set
-        // the pace (where there are registers enough for it).
-        if constexpr (Isa::kPinWeights) __asm__("" : "+v"(wc));
+        // the pace.
+        __asm__("" : "+v"(wc));
 #pragma GCC unroll 8
         for (int i = 0; i < I; ++i) acc[i][c] = Isa::Dot(acc[i][c], p[i], wc);
       }
