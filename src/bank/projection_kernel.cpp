@@ -12,8 +12,8 @@
 namespace grasptune {
 
 namespace {
-// Pixels enter the kernel centred, p - 128 in [-128, 127]: half the range of
-// p, so twice the scale fits under the overflow bound.
+// The projection is of centred pixels, p - 128 in [-128, 127]: half the
+// range of p, so twice the scale fits under the overflow bound.
 constexpr int64_t kPixelCentre = int16::kPixelCentre, kPixelMax = 128;
 }  // namespace
 
@@ -68,7 +68,6 @@ namespace {
 
 struct KernelEntry {
   Int16Kernel id;
-  const char* name;
   int16::SumsFn fn;
 };
 
@@ -77,12 +76,12 @@ struct KernelEntry {
 // the 512-bit ones (measured on Zen 5: see README.md, "Speed").
 constexpr KernelEntry kKernels[] = {
 #if defined(__x86_64__)
-    {Int16Kernel::kAvx512Vnni, "avx512vnni", &int16::SumsAvx512Vnni},
-    {Int16Kernel::kAvx512Bw, "avx512bw", &int16::SumsAvx512Bw},
-    {Int16Kernel::kAvxVnni, "avxvnni", &int16::SumsAvxVnni},
-    {Int16Kernel::kAvx2, "avx2", &int16::SumsAvx2},
+    {Int16Kernel::kAvx512Vnni, &int16::SumsAvx512Vnni},
+    {Int16Kernel::kAvx512Bw, &int16::SumsAvx512Bw},
+    {Int16Kernel::kAvxVnni, &int16::SumsAvxVnni},
+    {Int16Kernel::kAvx2, &int16::SumsAvx2},
 #endif
-    {Int16Kernel::kReference, "reference", &int16::SumsReference},
+    {Int16Kernel::kReference, &int16::SumsReference},
 };
 
 const KernelEntry* Find(Int16Kernel k) {
