@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -46,8 +48,15 @@ void WriteFileAtomic(const fs::path& path, const std::string& bytes) {
   AtomicFile file(path);
   {
     std::ofstream out(file.temp_path(), std::ios::binary);
+    if (!out) Fail("cannot write {}: {}", path.string(), std::strerror(errno));
+    // The stream buffers: a full disk may only show at flush or close, and
+    // an unchecked close would commit a truncated file. On any failure the
+    // temporary is removed (AtomicFile's destructor) and nothing is renamed.
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!out) Fail("cannot write {}", path.string());
+    if (out) out.flush();
+    if (!out) Fail("cannot write {}: {}", path.string(), std::strerror(errno));
+    out.close();
+    if (out.fail()) Fail("cannot write {}: {} (closing the file failed)", path.string(), std::strerror(errno));
   }
   file.Commit();
 }

@@ -27,7 +27,8 @@ class AtomicFile {
 // naming `what` (e.g. "output file") otherwise.
 void CheckWritable(const std::filesystem::path& path, const std::string& what);
 
-// Writes `bytes` to `path` atomically.
+// Writes `bytes` to `path` atomically: a write, flush or close error (a full
+// disk) throws Error, removes the temporary and leaves `path` untouched.
 void WriteFileAtomic(const std::filesystem::path& path, const std::string& bytes);
 std::string ReadFile(const std::filesystem::path& path, const std::string& what);
 
