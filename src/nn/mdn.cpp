@@ -23,6 +23,8 @@ Mdn::Mdn(int inputs, int hidden, int kernels, int outputs)
   if (inputs < 1 || hidden < 1 || kernels < 1 || outputs < 1)
     Fail("MDN sizes must be positive (inputs {}, hidden {}, kernels {}, outputs {})", inputs, hidden,
          kernels, outputs);
+  if (int64_t(kernels) * (2 + int64_t(outputs)) > kMaxMlpParameters)
+    Fail("MDN with {} kernels of {} outputs has too many output units", kernels, outputs);
   w_ = Eigen::VectorXd::Zero(num_parameters());
 }
 
@@ -125,14 +127,26 @@ Mdn Mdn::Load(ArchiveReader& in) {
     sizes[i] = c.I64(names[i]);
     if (sizes[i] < 1 || sizes[i] > 1000000) Fail("model file '{}': invalid MDN {} ({})", c.source(), names[i], sizes[i]);
   }
+  const double sigma_floor = c.F64("sigma_floor");
+  if (!(sigma_floor >= 0 && sigma_floor < 1e6)) Fail("model file '{}': invalid MDN sigma floor", c.source());
+  // Count in 64 bits and compare with the stored weights before anything of
+  // that size is allocated (sizes up to 1e6 each would overflow an int).
+  const int64_t rows = sizes[2] * (2 + sizes[3]);
+  int count = 0;
+  try {
+    if (rows > kMaxMlpParameters) Fail("{} output units", rows);
+    count = MlpParameterCount({int(sizes[0]), int(sizes[1]), int(rows)});
+  } catch (const Error& e) {
+    Fail("model file '{}': invalid MDN sizes ({})", c.source(), e.what());
+  }
+  Eigen::VectorXd w = c.VectorD("weights");
+  if (w.size() != count)
+    Fail("model file '{}': MDN has {} weights, its sizes need {}", c.source(), w.size(), count);
+  if (!w.allFinite()) Fail("model file '{}': MDN weights are not finite", c.source());
   Mdn m(static_cast<int>(sizes[0]), static_cast<int>(sizes[1]), static_cast<int>(sizes[2]),
         static_cast<int>(sizes[3]));
-  m.sigma_floor_ = c.F64("sigma_floor");
-  if (!(m.sigma_floor_ >= 0 && m.sigma_floor_ < 1e6)) Fail("model file '{}': invalid MDN sigma floor", c.source());
-  m.w_ = c.VectorD("weights");
-  if (m.w_.size() != m.num_parameters())
-    Fail("model file '{}': MDN has {} weights, its sizes need {}", c.source(), m.w_.size(), m.num_parameters());
-  if (!m.w_.allFinite()) Fail("model file '{}': MDN weights are not finite", c.source());
+  m.sigma_floor_ = sigma_floor;
+  m.w_ = std::move(w);
   m.in_.Load(c, "input");
   m.out_.Load(c, "target");
   if (m.in_.mean.size() != m.inputs_ || m.out_.mean.size() != m.outputs_)

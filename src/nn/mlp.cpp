@@ -50,10 +50,20 @@ Mlp Mlp::Load(ArchiveReader& in) {
     if (!(sizes[i] >= 1 && sizes[i] <= 1e7)) Fail("model file '{}': invalid MLP layer size", c.source());
     s.push_back(int(sizes[i]));
   }
+  if (s.size() < 2) Fail("model file '{}': an MLP needs at least two layer sizes (got {})", c.source(), s.size());
+  // Count (64-bit, limited) and compare with the stored weights before
+  // anything of that size is allocated.
+  int count = 0;
+  try {
+    count = MlpParameterCount(s);
+  } catch (const Error& e) {
+    Fail("model file '{}': invalid MLP ({})", c.source(), e.what());
+  }
+  Eigen::VectorXd w = c.VectorD("weights");
+  if (w.size() != count)
+    Fail("model file '{}': MLP has {} weights, its layers need {}", c.source(), w.size(), count);
   Mlp m(s);
-  m.w_ = c.VectorD("weights");
-  if (m.w_.size() != m.num_parameters())
-    Fail("model file '{}': MLP has {} weights, its layers need {}", c.source(), m.w_.size(), m.num_parameters());
+  m.w_ = std::move(w);
   if (!m.w_.allFinite()) Fail("model file '{}': MLP weights are not finite", c.source());
   m.in_.Load(c, "input");
   m.out_.Load(c, "target");

@@ -1,8 +1,10 @@
 #include "nn/mlp_core.h"
 
 #include <cmath>
+#include <cstdint>
 
 #include "nn/random.h"
+#include "util/error.h"
 
 namespace grasptune {
 
@@ -10,9 +12,18 @@ using ConstMap = Eigen::Map<const Eigen::MatrixXd>;
 using Map = Eigen::Map<Eigen::MatrixXd>;
 
 int MlpParameterCount(const std::vector<int>& sizes) {
-  int n = 0;
-  for (size_t l = 0; l + 1 < sizes.size(); ++l) n += sizes[l + 1] * (sizes[l] + 1);
-  return n;
+  // 64-bit sums: each term is below 2^62 and the total is checked after every
+  // layer, so no size (a crafted model file) can overflow.
+  int64_t n = 0;
+  for (size_t l = 0; l + 1 < sizes.size(); ++l) {
+    if (sizes[l] < 1 || sizes[l + 1] < 1)
+      Fail("network layer sizes must be positive (got {} -> {})", sizes[l], sizes[l + 1]);
+    n += int64_t(sizes[l + 1]) * (int64_t(sizes[l]) + 1);
+    if (n > kMaxMlpParameters)
+      Fail("a network with these layer sizes has more than {} parameters (layer {}: {} -> {})",
+           kMaxMlpParameters, l, sizes[l], sizes[l + 1]);
+  }
+  return int(n);
 }
 
 void MlpForward(const std::vector<int>& sizes, const double* w, const Eigen::Ref<const Eigen::MatrixXd>& x,

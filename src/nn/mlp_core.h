@@ -3,11 +3,17 @@
 // batch at once, samples as columns (features x N), so that every layer is one
 // dense matrix product. Parameter layout: see Mlp in nn/mlp.h.
 #include <Eigen/Core>
+#include <cstdint>
 #include <random>
 #include <vector>
 
 namespace grasptune {
 
+// The most parameters a network may have: every offset into the parameter
+// vector then fits an int.
+inline constexpr int64_t kMaxMlpParameters = 2147483647;
+// Number of parameters of the layer sizes; throws Error for a size below 1 or
+// a count above kMaxMlpParameters (computed in 64 bits, so it cannot wrap).
 int MlpParameterCount(const std::vector<int>& sizes);
 
 struct MlpActivations {

@@ -1,9 +1,16 @@
 #include "util/archive.h"
 
+#include <bit>
 #include <cstring>
 
 #include "util/atomic_file.h"
 #include "util/error.h"
+
+// Every number is stored as its in-memory bytes, so the format is
+// little-endian only because the hosts are: refuse to build elsewhere rather
+// than write files no other machine reads.
+static_assert(std::endian::native == std::endian::little,
+              "the grasptune model archive is little-endian; this host is not");
 
 namespace grasptune {
 namespace {
@@ -133,10 +140,13 @@ std::string ArchiveReader::Str(const std::string& key) {
   return s;
 }
 namespace {
+// Checks a stored r x c shape against the bytes left, without overflow:
+// r * c * sizeof(Scalar) is never formed unless it fits.
 template <typename M>
 M ReadMatrix(ArchiveReader&, int64_t r, int64_t c, size_t remaining, const std::string& src,
              const std::string& key) {
-  if (r < 0 || c < 0 || size_t(r) * size_t(c) * sizeof(typename M::Scalar) > remaining)
+  const uint64_t scalars = remaining / sizeof(typename M::Scalar);
+  if (r < 0 || c < 0 || (c > 0 && uint64_t(r) > scalars / uint64_t(c)))
     Fail("model file '{}' is corrupt in matrix '{}' ({}x{})", src, key, r, c);
   return M(r, c);
 }

@@ -6,6 +6,11 @@
 // of the payload. Inside the payload every value is preceded by its key, so a
 // reader that asks for the wrong field, or a file written by another layout,
 // fails with a clear message instead of reading garbage.
+//
+// Byte order: little-endian throughout (integers, IEEE doubles and floats,
+// matrices column-major). Values are written as their in-memory bytes, so
+// archive.cpp refuses to compile on a big-endian host. Every stored size is
+// checked against the bytes that remain before anything is allocated.
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
