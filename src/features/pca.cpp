@@ -34,6 +34,13 @@ void OrthonormalizeRows(Eigen::MatrixXd& b, std::mt19937_64& rng) {
 
 }  // namespace
 
+void Pca::CheckConverged(const TopEigen& top, Eigen::Index m, const char* form) const {
+  if (!top.converged)
+    Fail("PCA: the top {} eigenvectors of the {}x{} {} matrix did not converge in {} iterations "
+         "(residual {:.3g}, tolerance {:.3g})",
+         components_, m, m, form, top.iterations, top.residual, eigen_options_.tolerance);
+}
+
 void Pca::Fit(const Eigen::Ref<const RowMatrixXf>& images, std::mt19937_64& rng) {
   CheckImages("PCA", images);
   const Eigen::Index n = images.rows(), p = images.cols();
@@ -54,7 +61,8 @@ void Pca::Fit(const Eigen::Ref<const RowMatrixXf>& images, std::mt19937_64& rng)
     gram.selfadjointView<Eigen::Lower>().rankUpdate(centred);
     Eigen::MatrixXd g = gram.selfadjointView<Eigen::Lower>().toDenseMatrix().cast<double>();
     total = g.trace();
-    TopEigen top = TopEigenpairs(g, components_, rng);
+    TopEigen top = TopEigenpairs(g, components_, rng, eigen_options_);
+    CheckConverged(top, g.rows(), "Gram");
     values = top.values;
     Eigen::MatrixXf u = top.vectors.transpose().cast<float>();  // D x N
     basis = (u * centred).cast<double>();
@@ -63,7 +71,8 @@ void Pca::Fit(const Eigen::Ref<const RowMatrixXf>& images, std::mt19937_64& rng)
     cov.selfadjointView<Eigen::Lower>().rankUpdate(centred.transpose());
     Eigen::MatrixXd c = cov.selfadjointView<Eigen::Lower>().toDenseMatrix().cast<double>();
     total = c.trace();
-    TopEigen top = TopEigenpairs(c, components_, rng);
+    TopEigen top = TopEigenpairs(c, components_, rng, eigen_options_);
+    CheckConverged(top, c.rows(), "covariance");
     values = top.values;
     basis = top.vectors.transpose();
   }

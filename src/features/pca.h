@@ -4,14 +4,18 @@
 // double eigen-decomposition); for more than 1,000 rows of that matrix the top
 // D eigenpairs come from randomized block subspace iteration refined to a
 // residual of 1e-9 (features/top_eigen.h). Fit throws Error on empty or
-// non-finite images and on D > min(N, P).
+// non-finite images, on D > min(N, P), and when the subspace iteration does
+// not reach its tolerance within TopEigenOptions::max_iterations (an
+// approximate basis is not returned silently).
 #include "features/feature_extractor.h"
+#include "features/top_eigen.h"
 
 namespace grasptune {
 
 class Pca : public FeatureExtractor {
  public:
   explicit Pca(int components = 30) : components_(components) {}
+  void set_eigen_options(const TopEigenOptions& options) { eigen_options_ = options; }
   std::string name() const override { return "pca"; }
   int input_dim() const override { return static_cast<int>(mean_.size()); }
   int output_dim() const override { return components_; }
@@ -28,7 +32,9 @@ class Pca : public FeatureExtractor {
   const Eigen::VectorXd& explained_variance_ratio() const { return evr_; }  // D
 
  private:
+  void CheckConverged(const TopEigen& top, Eigen::Index m, const char* form) const;
   int components_;
+  TopEigenOptions eigen_options_;
   Eigen::VectorXf mean_;
   RowMatrixXf basis_;
   Eigen::VectorXd evr_;

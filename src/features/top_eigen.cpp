@@ -28,11 +28,15 @@ TopEigen TopEigenpairs(const Eigen::MatrixXd& s, int count, std::mt19937_64& rng
     out.vectors = es.eigenvectors().rightCols(count).rowwise().reverse();
     return out;
   }
+  if (options.max_iterations < 1 || options.oversampling < 0 || !(options.tolerance > 0))
+    Fail("top eigenpairs: invalid options (max_iterations {}, oversampling {}, tolerance {})",
+         options.max_iterations, options.oversampling, options.tolerance);
   const int b = std::min(m, count + options.oversampling);
   Eigen::MatrixXd q(m, b);
   for (Eigen::Index i = 0; i < q.size(); ++i) q.data()[i] = Normal(rng);
   q = Orthonormalize(s * q);
   Eigen::MatrixXd z(m, b);
+  out.converged = false;
   for (int it = 1; it <= options.max_iterations; ++it) {
     z.noalias() = s * q;
     Eigen::MatrixXd small = q.transpose() * z;
@@ -43,8 +47,12 @@ TopEigen TopEigenpairs(const Eigen::MatrixXd& s, int count, std::mt19937_64& rng
     out.values = theta;
     out.iterations = it;
     Eigen::MatrixXd residual = z * v - out.vectors * theta.asDiagonal();
-    const double worst = residual.colwise().norm().maxCoeff();
-    if (worst <= options.tolerance * std::max(theta[0], 1e-300)) break;
+    const double worst = residual.colwise().norm().maxCoeff(), scale = std::max(theta[0], 1e-300);
+    out.residual = worst / scale;
+    if (worst <= options.tolerance * scale) {
+      out.converged = true;
+      break;
+    }
     q = Orthonormalize(z);
   }
   return out;

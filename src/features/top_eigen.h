@@ -12,6 +12,12 @@ struct TopEigen {
   Eigen::VectorXd values;   // count, descending
   Eigen::MatrixXd vectors;  // m x count, orthonormal columns
   int iterations = 0;       // subspace iterations (0: full decomposition)
+  // False when the subspace iteration stopped at max_iterations with a
+  // residual above the tolerance: the pairs are then only approximate.
+  // TopEigenpairs does not throw for this; the caller decides (Pca::Fit
+  // turns it into an Error).
+  bool converged = true;
+  double residual = 0;  // worst ||S v - l v|| / max(l_1, 1e-300) of the last iteration
 };
 
 struct TopEigenOptions {

@@ -76,6 +76,63 @@ TEST(Pca, SubspaceIterationMatchesTheFullSolver) {
   }
 }
 
+// A symmetric matrix whose eigenvalues after the first few are tightly
+// clustered: subspace iteration separates them only slowly.
+Eigen::MatrixXd ClusteredSpectrum(int m, std::mt19937_64& rng) {
+  Eigen::MatrixXd a(m, m);
+  for (Eigen::Index i = 0; i < a.size(); ++i) a.data()[i] = Normal(rng);
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
+  Eigen::MatrixXd q = qr.householderQ();
+  Eigen::VectorXd lambda(m);
+  for (int i = 0; i < m; ++i) lambda[i] = 1.0 - 1e-3 * i / m;
+  return q * lambda.asDiagonal() * q.transpose();
+}
+
+TEST(Pca, SubspaceIterationReportsNonConvergence) {
+  std::mt19937_64 rng(7);
+  Eigen::MatrixXd s = ClusteredSpectrum(200, rng);
+  TopEigenOptions o;
+  o.full_decomposition_limit = 10;
+  o.max_iterations = 3;
+  TopEigen it = TopEigenpairs(s, 5, rng, o);
+  EXPECT_FALSE(it.converged);
+  EXPECT_EQ(it.iterations, 3);
+  EXPECT_GT(it.residual, o.tolerance);
+  // A well separated spectrum converges and says so.
+  o.max_iterations = 300;
+  Eigen::VectorXd lambda(200);
+  for (int i = 0; i < 200; ++i) lambda[i] = std::pow(0.5, i);
+  Eigen::MatrixXd a(200, 200);
+  for (Eigen::Index i = 0; i < a.size(); ++i) a.data()[i] = Normal(rng);
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
+  Eigen::MatrixXd q = qr.householderQ();
+  TopEigen good = TopEigenpairs(q * lambda.asDiagonal() * q.transpose(), 5, rng, o);
+  EXPECT_TRUE(good.converged);
+  EXPECT_LE(good.residual, o.tolerance);
+  o.max_iterations = 0;
+  EXPECT_THROW(TopEigenpairs(s, 5, rng, o), Error);
+}
+
+TEST(Pca, FitFailsWhenTheEigenvectorsDoNotConverge) {
+  // White noise: the covariance spectrum is flat, so 3 iterations are far
+  // from enough; Fit must say so instead of returning a rough basis.
+  std::mt19937_64 noise(3);
+  RowMatrixXf x(400, 60);
+  for (Eigen::Index i = 0; i < x.size(); ++i) x.data()[i] = float(0.5 + 0.1 * Normal(noise));
+  Pca pca(5);
+  TopEigenOptions o;
+  o.full_decomposition_limit = 10;
+  o.max_iterations = 3;
+  pca.set_eigen_options(o);
+  std::mt19937_64 rng(1);
+  try {
+    pca.Fit(x, rng);
+    FAIL() << "no error for an unconverged eigen-decomposition";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("did not converge"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Pca, SaveLoadRoundTrip) {
   RowMatrixXf x = testing::LowRankImages(50, 100, 5, 0.05, 4);
   Pca pca(3);
