@@ -32,14 +32,27 @@ void OrthonormalizeRows(Eigen::MatrixXd& b, std::mt19937_64& rng) {
   }
 }
 
-}  // namespace
-
-void Pca::CheckConverged(const TopEigen& top, Eigen::Index m, const char* form) const {
-  if (!top.converged)
-    Fail("PCA: the top {} eigenvectors of the {}x{} {} matrix did not converge in {} iterations "
-         "(residual {:.3g}, tolerance {:.3g})",
-         components_, m, m, form, top.iterations, top.residual, eigen_options_.tolerance);
+// B B^T in double (m x m, m = B.rows()), from float products made one block
+// of 256 columns at a time: only the lower triangle is computed, then
+// mirrored. Peak memory is the double result plus one m x 256 float block.
+template <typename B>
+Eigen::MatrixXd LowerGramToDouble(const B& b) {
+  const Eigen::Index m = b.rows();
+  constexpr Eigen::Index kBlock = 256;
+  Eigen::MatrixXd out(m, m);
+  Eigen::MatrixXf block;
+  for (Eigen::Index j0 = 0; j0 < m; j0 += kBlock) {
+    const Eigen::Index cols = std::min(kBlock, m - j0), rows = m - j0;
+    block.resize(rows, cols);
+    block.noalias() = b.middleRows(j0, rows) * b.middleRows(j0, cols).transpose();
+    out.block(j0, j0, rows, cols) = block.cast<double>();
+  }
+  for (Eigen::Index j = 0; j < m; ++j)
+    for (Eigen::Index i = j + 1; i < m; ++i) out(j, i) = out(i, j);
+  return out;
 }
+
+}  // namespace
 
 void Pca::Fit(const Eigen::Ref<const RowMatrixXf>& images, std::mt19937_64& rng) {
   CheckImages("PCA", images);
@@ -52,28 +65,23 @@ void Pca::Fit(const Eigen::Ref<const RowMatrixXf>& images, std::mt19937_64& rng)
   mean_ = ColumnMeans(images);
   RowMatrixXf centred = images.rowwise() - mean_.transpose();
   Eigen::MatrixXd basis;  // D x P
-  Eigen::VectorXd values;
-  double total = 0;
-  if (n <= p) {
-    // Gram matrix of the images (N x N): eigenvectors u give basis rows
-    // u^T Xc / sqrt(lambda).
-    Eigen::MatrixXf gram = Eigen::MatrixXf::Zero(n, n);
-    gram.selfadjointView<Eigen::Lower>().rankUpdate(centred);
-    Eigen::MatrixXd g = gram.selfadjointView<Eigen::Lower>().toDenseMatrix().cast<double>();
-    total = g.trace();
-    TopEigen top = TopEigenpairs(g, components_, rng, eigen_options_);
-    CheckConverged(top, g.rows(), "Gram");
-    values = top.values;
+  const bool gram = form_ == Form::kGram || (form_ == Form::kAuto && n <= p);
+  // B B^T with B = Xc (N x P, Gram form) or Xc^T (P x N, covariance form).
+  Eigen::MatrixXd g = gram ? LowerGramToDouble(centred) : LowerGramToDouble(centred.transpose());
+  const double total = g.trace();
+  TopEigen top = TopEigenpairs(g, components_, rng, eigen_options_);
+  if (!top.converged)
+    Fail("PCA: the top {} eigenvectors of the {}x{} {} matrix did not converge in {} iterations "
+         "(residual {:.3g}, tolerance {:.3g})",
+         components_, g.rows(), g.rows(), gram ? "Gram" : "covariance", top.iterations, top.residual,
+         eigen_options_.tolerance);
+  g = Eigen::MatrixXd();  // free the m x m matrix before the basis is formed
+  const Eigen::VectorXd values = top.values;
+  if (gram) {
+    // Eigenvectors u of the Gram matrix give basis rows u^T Xc / sqrt(lambda).
     Eigen::MatrixXf u = top.vectors.transpose().cast<float>();  // D x N
     basis = (u * centred).cast<double>();
   } else {
-    Eigen::MatrixXf cov = Eigen::MatrixXf::Zero(p, p);
-    cov.selfadjointView<Eigen::Lower>().rankUpdate(centred.transpose());
-    Eigen::MatrixXd c = cov.selfadjointView<Eigen::Lower>().toDenseMatrix().cast<double>();
-    total = c.trace();
-    TopEigen top = TopEigenpairs(c, components_, rng, eigen_options_);
-    CheckConverged(top, c.rows(), "covariance");
-    values = top.values;
     basis = top.vectors.transpose();
   }
   // The float products leave rows orthonormal only to ~1e-6; clean them.

@@ -1,12 +1,20 @@
 #pragma once
 // Principal component analysis of images: centred, D components. Uses the
-// N x N Gram matrix when N <= P, else the P x P covariance (float products,
-// double eigen-decomposition); for more than 1,000 rows of that matrix the top
-// D eigenpairs come from randomized block subspace iteration refined to a
-// residual of 1e-9 (features/top_eigen.h). Fit throws Error on empty or
-// non-finite images, on D > min(N, P), and when the subspace iteration does
-// not reach its tolerance within TopEigenOptions::max_iterations (an
-// approximate basis is not returned silently).
+// N x N Gram matrix when N <= P, else the P x P covariance, so the matrix is
+// min(N, P) square (float products, double eigen-decomposition); for more than
+// 1,000 rows of that matrix the top D eigenpairs come from randomized block
+// subspace iteration refined to a residual of 1e-9 (features/top_eigen.h).
+//
+// Memory of Fit: the centred N x P float copy of the images plus one
+// m x m double matrix, m = min(N, P) (8 m^2 bytes; 1.4 GB at 135 x 98
+// pixels with more frames than pixels). The float products are formed in
+// column blocks of 256 and converted into the double matrix as they are made,
+// so no m x m float matrix exists beside it.
+//
+// Fit throws Error on empty or non-finite images, on D > min(N, P), and when
+// the subspace iteration does not reach its tolerance within
+// TopEigenOptions::max_iterations (an approximate basis is not returned
+// silently).
 #include "features/feature_extractor.h"
 #include "features/top_eigen.h"
 
@@ -15,6 +23,10 @@ namespace grasptune {
 class Pca : public FeatureExtractor {
  public:
   explicit Pca(int components = 30) : components_(components) {}
+  // Which matrix Fit decomposes; kAuto picks the smaller. The others exist so
+  // tests can check that both forms give the same basis.
+  enum class Form { kAuto, kGram, kCovariance };
+  void set_form(Form form) { form_ = form; }
   void set_eigen_options(const TopEigenOptions& options) { eigen_options_ = options; }
   std::string name() const override { return "pca"; }
   int input_dim() const override { return static_cast<int>(mean_.size()); }
@@ -32,8 +44,8 @@ class Pca : public FeatureExtractor {
   const Eigen::VectorXd& explained_variance_ratio() const { return evr_; }  // D
 
  private:
-  void CheckConverged(const TopEigen& top, Eigen::Index m, const char* form) const;
   int components_;
+  Form form_ = Form::kAuto;
   TopEigenOptions eigen_options_;
   Eigen::VectorXf mean_;
   RowMatrixXf basis_;

@@ -133,6 +133,30 @@ TEST(Pca, FitFailsWhenTheEigenvectorsDoNotConverge) {
   }
 }
 
+TEST(Pca, GramAndCovarianceFormsAgree) {
+  // The same images through both matrices (N x N and P x P) give the same
+  // basis and ratios, each matching the SVD reference; for N < P and N > P.
+  for (auto [n, p] : {std::pair{60, 90}, std::pair{150, 70}}) {
+    RowMatrixXf x = testing::LowRankImages(n, p, 6, 0.05, 11);
+    Eigen::VectorXd evr_ref;
+    Eigen::MatrixXd ref = ReferenceBasis(x, 5, &evr_ref);
+    Pca a(5), b(5);
+    a.set_form(Pca::Form::kGram);
+    b.set_form(Pca::Form::kCovariance);
+    std::mt19937_64 ra(1), rb(1);
+    a.Fit(x, ra);
+    b.Fit(x, rb);
+    for (int k = 0; k < 5; ++k) {
+      const Eigen::VectorXd ak = a.basis().row(k).transpose().cast<double>();
+      const Eigen::VectorXd bk = b.basis().row(k).transpose().cast<double>();
+      EXPECT_GT(std::abs(ak.dot(bk)), 1 - 1e-5) << n << "x" << p << " component " << k;
+      EXPECT_GT(std::abs(ak.dot(ref.row(k).transpose())), 1 - 1e-5) << n << "x" << p << " component " << k;
+    }
+    EXPECT_LT((a.explained_variance_ratio() - evr_ref).lpNorm<Eigen::Infinity>(), 1e-5);
+    EXPECT_LT((b.explained_variance_ratio() - evr_ref).lpNorm<Eigen::Infinity>(), 1e-5);
+  }
+}
+
 TEST(Pca, SaveLoadRoundTrip) {
   RowMatrixXf x = testing::LowRankImages(50, 100, 5, 0.05, 4);
   Pca pca(3);
