@@ -55,6 +55,7 @@ TEST(Split, BadInput) {
   EXPECT_THROW(MakeSplit({{"PG", 19}}, SplitOptions{}, 1), Error);
   try {
     MakeSplit({{"PG", 10}}, SplitOptions{}, 1);
+    FAIL() << "no error for a class with too few actions";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("PG"), std::string::npos);
   }

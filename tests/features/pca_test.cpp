@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <Eigen/Dense>
 
 #include "features/top_eigen.h"
@@ -155,6 +157,26 @@ TEST(Pca, GramAndCovarianceFormsAgree) {
     EXPECT_LT((a.explained_variance_ratio() - evr_ref).lpNorm<Eigen::Infinity>(), 1e-5);
     EXPECT_LT((b.explained_variance_ratio() - evr_ref).lpNorm<Eigen::Infinity>(), 1e-5);
   }
+}
+
+TEST(Pca, SameBytesWhateverTheThreadCount) {
+  // Large enough that Eigen would split the products across threads if Fit
+  // let it, and a 1,100-row Gram matrix: past the dense limit, so the
+  // subspace iteration runs too.
+  RowMatrixXf x = testing::LowRankImages(1100, 1200, 8, 0.05, 12);
+  const int saved = omp_get_max_threads();
+  Pca one(6), two(6);
+  std::mt19937_64 r1(1), r2(1);
+  omp_set_num_threads(1);
+  one.Fit(x, r1);
+  const RowMatrixXf f1 = one.Transform(x);
+  omp_set_num_threads(2);
+  two.Fit(x, r2);
+  const RowMatrixXf f2 = two.Transform(x);
+  omp_set_num_threads(saved);
+  EXPECT_EQ(one.basis(), two.basis());
+  EXPECT_EQ(one.mean(), two.mean());
+  EXPECT_EQ(f1, f2);
 }
 
 TEST(Pca, SaveLoadRoundTrip) {

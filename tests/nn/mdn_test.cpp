@@ -4,6 +4,7 @@
 #include "nn/gmm.h"
 #include "nn/mdn.h"
 #include "nn/mlp.h"
+#include "nn/random.h"
 #include "test_problems.h"
 #include "util/error.h"
 
@@ -119,12 +120,24 @@ TEST(Mdn, SameSeedSameBytes) {
 }
 
 TEST(Mdn, SameBytesWhateverTheThreadCount) {
-  Eigen::MatrixXd x, t;
-  testing::BishopData(300, 7, &x, &t);
+  // Training has no parallel region of its own; the thread count could only
+  // enter through Eigen's products, which split across OpenMP threads once
+  // their work passes Eigen's threshold (~50,000 multiply-adds) and then sum
+  // in another order. So the problem is big enough for that: 3,000 samples
+  // of 30 inputs, 20 hidden units (the first layer alone is 1.8M). The loss
+  // pins its products to one thread; this checks that it does.
+  std::mt19937_64 rng(7);
+  const int n = 3000, d = 30;
+  Eigen::MatrixXd x(n, d), t(n, 2);
+  for (Eigen::Index i = 0; i < x.size(); ++i) x.data()[i] = Normal(rng);
+  for (int i = 0; i < n; ++i) {
+    t(i, 0) = std::tanh(x.row(i).head(5).sum()) + 0.1 * Normal(rng);
+    t(i, 1) = x(i, 7) * x(i, 8) + 0.1 * Normal(rng);
+  }
   TrainOptions o = BishopOptions();
-  o.optimizer_options.max_iterations = 20;
+  o.optimizer_options.max_iterations = 8;
   const int saved = omp_get_max_threads();
-  Mdn one(1, 5, 3, 1), two(1, 5, 3, 1);
+  Mdn one(d, 20, 3, 2), two(d, 20, 3, 2);
   omp_set_num_threads(1);
   TrainMdn(one, x, t, {}, {}, o);
   omp_set_num_threads(2);

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "nn/optimizer.h"
 #include "test_problems.h"
 #include "util/error.h"
@@ -65,23 +68,41 @@ TEST(Optimizer, AdamApproachesLeastSquares) {
   EXPECT_LT((w - f.Solution()).lpNorm<Eigen::Infinity>(), 1e-3);
 }
 
+// 0.5 ||w - c||^2: a training or validation loss with a chosen minimum.
+class Bowl : public DifferentiableFunction {
+ public:
+  explicit Bowl(Eigen::VectorXd centre) : c_(std::move(centre)) {}
+  int num_parameters() const override { return int(c_.size()); }
+  double Evaluate(const Eigen::VectorXd& w) const override { return 0.5 * (w - c_).squaredNorm(); }
+  double EvaluateWithGradient(const Eigen::VectorXd& w, Eigen::VectorXd* g) const override {
+    *g = w - c_;
+    return Evaluate(w);
+  }
+
+ private:
+  Eigen::VectorXd c_;
+};
+
 TEST(Optimizer, EarlyStoppingKeepsTheBestValidationPoint) {
-  // Train on one least-squares problem, validate on another: the validation
-  // loss first falls then rises; the returned point must be its best one.
-  LeastSquares train(30, 4, 4), val(30, 4, 5);
+  // Built to trigger early stopping: training pulls w from 0 to (2, 2, 2, 2),
+  // validation is best at (1, 1, 1, 1), half way, so its loss first falls
+  // then rises for good, long before the iteration cap.
+  Bowl train(Eigen::VectorXd::Constant(4, 2.0)), val(Eigen::VectorXd::Constant(4, 1.0));
   Eigen::VectorXd w = Eigen::VectorXd::Zero(4);
   OptimizerOptions o = Opts(500);
   o.patience = 20;
   TrainingSummary s = MakeOptimizer(OptimizerType::kRprop)->Optimize(train, w, &val, o);
+  ASSERT_EQ(s.termination, Termination::kEarlyStopping) << s.BriefReport();
+  EXPECT_EQ(s.iterations - s.best_iteration, o.patience);
+  EXPECT_LT(s.iterations, 500);
   double best = std::numeric_limits<double>::infinity();
   for (const auto& r : s.history)
     if (std::isfinite(r.validation_loss)) best = std::min(best, r.validation_loss);
   best = std::min(best, val.Evaluate(Eigen::VectorXd::Zero(4)));
   EXPECT_DOUBLE_EQ(s.best_validation_loss, best);
-  EXPECT_DOUBLE_EQ(val.Evaluate(w), best);
-  if (s.termination == Termination::kEarlyStopping) {
-    EXPECT_EQ(s.iterations - s.best_iteration, o.patience);
-  }
+  EXPECT_DOUBLE_EQ(val.Evaluate(w), best);  // the returned point is the best one
+  EXPECT_LT(val.Evaluate(w), val.Evaluate(Eigen::VectorXd::Zero(4)));
+  EXPECT_GT(train.Evaluate(w), 0.1);  // stopped well before the training minimum
 }
 
 TEST(Optimizer, CallbackCanStop) {
