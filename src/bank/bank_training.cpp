@@ -1,7 +1,5 @@
 #include "bank/bank_training.h"
 
-#include <omp.h>
-
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -12,6 +10,7 @@
 #include "bank/training_json.h"
 #include "hand/angles.h"
 #include "util/error.h"
+#include "util/parallel.h"
 #include "util/progress.h"
 
 namespace grasptune {
@@ -163,23 +162,18 @@ std::vector<Module> TrainModules(const std::vector<ModuleData>& data, const Bank
   std::vector<JobResult> results(jobs.size());
   std::mutex mu;
   long done = 0;
-  std::string error;
-  const int nt = options.threads > 0 ? options.threads : omp_get_max_threads();
   // Biggest jobs first would balance better, but grid order keeps the schedule
   // simple; the result does not depend on it either way.
-#pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
-  for (long j = 0; j < long(jobs.size()); ++j) {
+  ParallelFor(long(jobs.size()), options.threads, [&](long j) {
     try {
       results[j] = RunJob(jobs[j], data[jobs[j].module], options);
     } catch (const std::exception& e) {
-      std::lock_guard<std::mutex> lock(mu);
-      if (error.empty()) error = e.what();
+      Fail("bank training: {}", e.what());
     }
     std::lock_guard<std::mutex> lock(mu);
     ++done;
     if (progress) progress(done, long(jobs.size()));
-  }
-  if (!error.empty()) Fail("bank training: {}", error);
+  });
 
   std::vector<Module> modules(data.size());
   for (size_t m = 0; m < data.size(); ++m) {

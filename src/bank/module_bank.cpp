@@ -1,11 +1,10 @@
 #include "bank/module_bank.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 
 #include "util/error.h"
+#include "util/parallel.h"
 
 namespace grasptune {
 namespace {
@@ -75,13 +74,11 @@ int ModuleBank::FindModule(const ModuleKey& key) const {
 RowMatrixF ModuleBank::Features(const uint8_t* images, size_t n, int threads) const {
   RowMatrixF f(n, projector_.dims());
   const long blocks = long((n + kBlock - 1) / kBlock);
-  const int nt = threads > 0 ? threads : omp_get_max_threads();
-#pragma omp parallel for schedule(static) num_threads(nt) if (blocks > 1)
-  for (long b = 0; b < blocks; ++b) {
+  ParallelFor(blocks, threads, [&](long b) {
     const size_t r0 = size_t(b) * kBlock;
     const int rows = int(std::min<size_t>(kBlock, n - r0));
     projector_.Project(images + r0 * projector_.pixels(), rows, f.data() + r0 * f.cols(), ThreadScratch().pixels);
-  }
+  });
   return f;
 }
 
@@ -105,12 +102,10 @@ void ModuleBank::EstimateInto(const uint8_t* images, size_t n, const EstimateOpt
     if (n > 0) EstimateBlock(images, int(n), options, out, 0);
     return;
   }
-  const int nt = options.threads > 0 ? options.threads : omp_get_max_threads();
-#pragma omp parallel for schedule(static) num_threads(nt)
-  for (long b = 0; b < blocks; ++b) {
+  ParallelFor(blocks, options.threads, [&](long b) {
     const size_t r0 = size_t(b) * kBlock;
     EstimateBlock(images + r0 * projector_.pixels(), int(std::min<size_t>(kBlock, n - r0)), options, out, r0);
-  }
+  });
 }
 
 void ModuleBank::EstimateBlock(const uint8_t* images, int n, const EstimateOptions& options, Estimates* out,

@@ -3,49 +3,17 @@
 #include <omp.h>
 
 #include <atomic>
-#include <exception>
 #include <mutex>
 
 #include "grasp/grasp_class.h"
 #include "hand/hand_model.h"
 #include "util/error.h"
+#include "util/parallel.h"
 #include "util/progress.h"
+#include "util/random_bits.h"
 #include "util/version.h"
 
 namespace grasptune {
-
-namespace {
-
-uint64_t SplitMix64(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
-
-// Runs body(i) for i in [0, n) on `threads` threads; the first exception
-// thrown by any iteration is rethrown after the loop (an exception must not
-// escape an OpenMP region).
-template <typename Body>
-void ParallelFor(long n, int threads, const Body& body) {
-  std::exception_ptr first;
-  std::mutex mu;
-  std::atomic<bool> failed{false};
-#pragma omp parallel for schedule(dynamic) num_threads(threads)
-  for (long i = 0; i < n; ++i) {
-    if (failed) continue;
-    try {
-      body(i);
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mu);
-      if (!first) first = std::current_exception();
-      failed = true;
-    }
-  }
-  if (first) std::rethrow_exception(first);
-}
-
-}  // namespace
 
 uint64_t ActionSeed(uint64_t seed, const std::string& class_name, int action_index) {
   uint64_t h = SplitMix64(seed);

@@ -4,11 +4,8 @@
 
 #include <algorithm>
 #include <cstring>
-#include <atomic>
-#include <exception>
-#include <mutex>
-
 #include "util/error.h"
+#include "util/parallel.h"
 
 namespace grasptune::h5 {
 namespace {
@@ -88,11 +85,10 @@ void WriteImages(hid_t file, const std::string& name, const uint8_t* data, hsize
   const long batch = 64;
   std::vector<std::vector<Bytef>> packed(batch);
   std::vector<Bytef> padded_tail;
-  std::atomic<bool> failed{false};
   for (long first = 0; first < num_chunks; first += batch) {
     const long last = std::min(num_chunks, first + batch);
-#pragma omp parallel for schedule(dynamic)
-    for (long c = first; c < last; ++c) {
+    ParallelFor(last - first, 0, [&](long i) {
+      const long c = first + i;
       const size_t offset = size_t(c) * chunk_bytes;
       const size_t have = std::min(chunk_bytes, size_t(n) * image_bytes - offset);
       // The edge chunk is stored full size; its padding is never read back.
@@ -106,10 +102,10 @@ void WriteImages(hid_t file, const std::string& name, const uint8_t* data, hsize
       auto& out = packed[c - first];
       uLongf len = compressBound(chunk_bytes);
       out.resize(len);
-      if (compress2(out.data(), &len, src, chunk_bytes, gzip_level) != Z_OK) failed = true;
+      if (compress2(out.data(), &len, src, chunk_bytes, gzip_level) != Z_OK)
+        Fail("HDF5 file '{}': cannot compress dataset '{}'", path, name);
       out.resize(len);
-    }
-    if (failed) Fail("HDF5 file '{}': cannot compress dataset '{}'", path, name);
+    });
     for (long c = first; c < last; ++c) {
       const hsize_t offset[3] = {hsize_t(c) * chunk_images, 0, 0};
       const auto& buf = packed[c - first];
@@ -228,7 +224,7 @@ void ReadImages(hid_t file, const std::string& name, uint8_t* out, const std::st
   const long batch = 64;
   std::vector<std::vector<Bytef>> raw(batch);
   std::vector<uint32_t> masks(batch);
-  std::atomic<bool> failed{false};
+  auto damaged = [&] { Fail("data set file '{}': dataset '{}' is damaged (bad compressed chunk)", path, name); };
   for (long first = 0; first < num_chunks; first += batch) {
     const long last = std::min(num_chunks, first + batch);
     for (long c = first; c < last; ++c) {  // file reads stay sequential
@@ -242,19 +238,19 @@ void ReadImages(hid_t file, const std::string& name, uint8_t* out, const std::st
           H5Dread_chunk(ds.get(), H5P_DEFAULT, offset, &masks[c - first], buf.data()) < 0)
         Fail("data set file '{}': cannot read dataset '{}' (damaged file?)", path, name);
     }
-#pragma omp parallel for schedule(dynamic)
-    for (long c = first; c < last; ++c) {
+    ParallelFor(last - first, 0, [&](long i) {
+      const long c = first + i;
       const size_t begin = size_t(c) * chunk_bytes;
       const size_t have = std::min(chunk_bytes, total_bytes - begin);
       const auto& buf = raw[c - first];
       if (buf.empty()) {  // never written: HDF5 would return the fill value 0
         std::fill(out + begin, out + begin + have, uint8_t(0));
-        continue;
+        return;
       }
       if (masks[c - first] & 1) {  // deflate was skipped for this chunk
-        if (buf.size() < have) failed = true;
-        else std::copy(buf.begin(), buf.begin() + have, out + begin);
-        continue;
+        if (buf.size() < have) damaged();
+        std::copy(buf.begin(), buf.begin() + have, out + begin);
+        return;
       }
       std::vector<Bytef> tail;
       Bytef* dest = out + begin;
@@ -263,12 +259,9 @@ void ReadImages(hid_t file, const std::string& name, uint8_t* out, const std::st
         dest = tail.data();
       }
       uLongf len = chunk_bytes;
-      if (uncompress(dest, &len, buf.data(), buf.size()) != Z_OK || len != chunk_bytes)
-        failed = true;
-      else if (!tail.empty())
-        std::copy(tail.begin(), tail.begin() + have, out + begin);
-    }
-    if (failed) Fail("data set file '{}': dataset '{}' is damaged (bad compressed chunk)", path, name);
+      if (uncompress(dest, &len, buf.data(), buf.size()) != Z_OK || len != chunk_bytes) damaged();
+      if (!tail.empty()) std::copy(tail.begin(), tail.begin() + have, out + begin);
+    });
   }
 }
 

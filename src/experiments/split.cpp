@@ -6,6 +6,7 @@
 
 #include "bank/seeds.h"
 #include "util/error.h"
+#include "util/random_bits.h"
 
 namespace grasptune {
 
@@ -87,10 +88,10 @@ ActionSplit MakeSplit(const std::map<std::string, int>& actions_per_class, const
            options.total());
     std::vector<int> order(count);
     for (int i = 0; i < count; ++i) order[i] = i;
-    // Own Fisher-Yates: std::shuffle's algorithm differs between standard
-    // libraries, and the split must be the same everywhere for one seed.
+    // Portable Fisher-Yates (util/random_bits.h): the split must be the same
+    // everywhere for one seed.
     std::mt19937_64 rng(DeriveSeed(seed, "split:" + name));
-    for (int i = count - 1; i > 0; --i) std::swap(order[i], order[rng() % uint64_t(i + 1)]);
+    FisherYatesShuffle(order, [&rng](uint64_t k) { return rng() % k; });
     auto take = [&](int from, int n) {
       std::vector<int> v(order.begin() + from, order.begin() + from + n);
       std::sort(v.begin(), v.end());

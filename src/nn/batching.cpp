@@ -5,6 +5,7 @@
 #include <random>
 
 #include "nn/random.h"
+#include "util/random_bits.h"
 #include "util/error.h"
 
 namespace grasptune {
@@ -27,7 +28,7 @@ void ShuffleOrder(std::vector<int>& order, int n, unsigned long long seed) {
   order.resize(n);
   std::iota(order.begin(), order.end(), 0);
   std::mt19937_64 rng(seed);
-  for (int i = n - 1; i > 0; --i) std::swap(order[i], order[UniformIndex(rng, i + 1)]);
+  FisherYatesShuffle(order, [&rng](uint64_t k) { return UniformIndex(rng, int(k)); });
 }
 
 }  // namespace grasptune

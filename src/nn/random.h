@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <random>
 
+#include "util/random_bits.h"
+
 namespace grasptune {
 
 // Uniform in [0, 1) with 53 random bits.
@@ -27,11 +29,9 @@ inline int UniformIndex(std::mt19937_64& rng, int n) {
   return static_cast<int>(Uniform01(rng) * n) % n;
 }
 // Derives independent child seeds (restarts, shuffles) from one user seed.
+// SplitMix64's stream-th output after seed (SplitMix64 adds the gamma once).
 inline unsigned long long MixSeed(unsigned long long seed, unsigned long long stream) {
-  uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
+  return SplitMix64(seed + 0x9e3779b97f4a7c15ull * stream);
 }
 
 }  // namespace grasptune

@@ -39,6 +39,15 @@ TEST(Split, SeedDeterminesSplitAndClassesAreIndependent) {
   EXPECT_NE(a.train.at("PG"), a.train.at("WH"));  // not one shuffle for all classes
 }
 
+TEST(Split, KeepsItsBytes) {
+  // The split of the code before its Fisher-Yates loop moved to
+  // util/random_bits.h: the same seed still gives the same actions.
+  ActionSplit s = MakeSplit({{"PG", 20}}, SplitOptions{}, 7);
+  EXPECT_EQ(s.train.at("PG"), (std::vector<int>{3, 7, 9, 10, 12}));
+  EXPECT_EQ(s.validation.at("PG"), (std::vector<int>{1, 8, 11, 18, 19}));
+  EXPECT_EQ(s.test.at("PG"), (std::vector<int>{0, 2, 4, 5, 6, 13, 14, 15, 16, 17}));
+}
+
 TEST(Split, JsonRoundTrip) {
   ActionSplit a = MakeSplit({{"PG", 12}}, ParseSplit("3/4/5", "--split"), 3);
   ActionSplit b = ActionSplit::FromJson(a.ToJson(), "test");
