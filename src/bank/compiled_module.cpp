@@ -1,5 +1,9 @@
 #include "bank/compiled_module.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
 #include "util/error.h"
 
 namespace grasptune {
@@ -24,11 +28,36 @@ void FoldLayer(const double* w, int in, int out, const Eigen::RowVectorXd* mean,
   *bias = bf.transpose().cast<float>();
 }
 
-// tanh over the whole contiguous block: with the bias broadcast in the same
-// expression Eigen evaluates it coefficient by coefficient, not in packets.
-void TanhInPlace(RowMatrixF& m) {
-  Eigen::Map<Eigen::ArrayXf> a(m.data(), m.size());
-  a = a.tanh();
+// One dense layer for one sample, out = b + sum_k in[k] * W(k, :) with W
+// row-major (in_dim x out_dim): k ascending, one fused multiply-add per term.
+// Every sample gets exactly these operations whatever the batch size, the
+// thread, or where its row lies in memory (a GEMM would pick its kernel and
+// its summation order by the batch shape; an Eigen vector expression peels
+// unaligned elements into scalar code by address).
+void DenseRow(const float* __restrict in, int in_dim, const RowMatrixF& w, const Eigen::RowVectorXf& b,
+              float* __restrict out) {
+  const int out_dim = int(w.cols());
+  const float* __restrict bias = b.data();
+  for (int h = 0; h < out_dim; ++h) out[h] = bias[h];
+  for (int k = 0; k < in_dim; ++k) {
+    const float a = in[k];
+    const float* __restrict wk = w.data() + size_t(k) * out_dim;
+    for (int h = 0; h < out_dim; ++h) out[h] = std::fma(a, wk[h], out[h]);
+  }
+}
+
+// tanh of n floats, every element through the same code (Eigen's tanh of a
+// full 8-float array; the tail zero-padded), so an element's bits do not
+// depend on its position in the batch.
+void TanhRow(float* v, int n) {
+  using Packet = Eigen::Array<float, 8, 1>;
+  for (int i = 0; i < n; i += 8) {
+    const int len = std::min(8, n - i);
+    Packet p = Packet::Zero();
+    std::memcpy(p.data(), v + i, sizeof(float) * size_t(len));
+    const Packet q = p.tanh();
+    std::memcpy(v + i, q.data(), sizeof(float) * size_t(len));
+  }
 }
 
 }  // namespace
@@ -85,32 +114,44 @@ CompiledModule::CompiledModule(const Module& m) {
 
 void CompiledModule::Evaluate(const float* features, int n, float* poses, int pose_stride, float* errors,
                               int error_stride, ModuleScratch& s) const {
-  using Stride = Eigen::OuterStride<>;
-  Eigen::Map<const RowMatrixF> x(features, n, dims_);
-  s.hidden.resize(n, hidden_);
-  s.hidden.noalias() = x * w1_;
-  s.hidden.rowwise() += b1_;
-  TanhInPlace(s.hidden);
-  s.logits.resize(n, kernels_);
-  s.logits.noalias() = s.hidden * wl_;
-  s.logits.rowwise() += bl_;
-  Eigen::Map<RowMatrixF, 0, Stride> t(poses, n, kNumAngles, Stride(pose_stride));
+  // Sample by sample with a fixed order of operations: a sample's bytes do
+  // not depend on the batch it came in, the thread count or the memory it
+  // lies in (README: an estimate does not depend on batch size).
+  s.hidden.resize(1, hidden_);
+  s.logits.resize(1, kernels_);
+  s.forward_hidden.resize(1, forward_hidden_);
+  s.expected.resize(1, dims_);
+  float* h = s.hidden.data();
+  float* logits = s.logits.data();
+  float* fh = s.forward_hidden.data();
+  float* y = s.expected.data();
   for (int i = 0; i < n; ++i) {
-    Eigen::Index best;
-    s.logits.row(i).maxCoeff(&best);  // largest logit = largest mixing coefficient
-    const int c0 = int(best) * kNumAngles;
-    Eigen::Matrix<float, 1, kNumAngles> acc = bm_.segment<kNumAngles>(c0);
-    for (int h = 0; h < hidden_; ++h) acc += s.hidden(i, h) * wm_.row(h).segment<kNumAngles>(c0);
-    t.row(i) = acc;
+    const float* x = features + size_t(i) * dims_;
+    DenseRow(x, dims_, w1_, b1_, h);
+    TanhRow(h, hidden_);
+    DenseRow(h, hidden_, wl_, bl_, logits);
+    int best = 0;  // largest logit = largest mixing coefficient; first on ties
+    for (int k = 1; k < kernels_; ++k)
+      if (logits[k] > logits[best]) best = k;
+    // The mean of that kernel only: columns best*16 .. best*16+15 of wm_.
+    float* t = poses + size_t(i) * pose_stride;
+    const int c0 = best * kNumAngles;
+    for (int a = 0; a < kNumAngles; ++a) t[a] = bm_[c0 + a];
+    for (int u = 0; u < hidden_; ++u) {
+      const float hu = h[u];
+      const float* wu = wm_.data() + size_t(u) * wm_.cols() + c0;
+      for (int a = 0; a < kNumAngles; ++a) t[a] = std::fma(hu, wu[a], t[a]);
+    }
+    DenseRow(t, kNumAngles, f1_, c1_, fh);
+    TanhRow(fh, forward_hidden_);
+    DenseRow(fh, forward_hidden_, f2_, c2_, y);
+    float e = 0;  // sequential: no reduction tree that could depend on alignment
+    for (int d = 0; d < dims_; ++d) {
+      const float r = x[d] - y[d];
+      e = std::fma(r, r, e);
+    }
+    errors[size_t(i) * error_stride] = e;
   }
-  s.forward_hidden.resize(n, forward_hidden_);
-  s.forward_hidden.noalias() = t * f1_;
-  s.forward_hidden.rowwise() += c1_;
-  TanhInPlace(s.forward_hidden);
-  s.expected.resize(n, dims_);
-  s.expected.noalias() = s.forward_hidden * f2_;
-  s.expected.rowwise() += c2_;
-  for (int i = 0; i < n; ++i) errors[size_t(i) * error_stride] = (x.row(i) - s.expected.row(i)).squaredNorm();
 }
 
 }  // namespace grasptune

@@ -1,7 +1,10 @@
 #pragma once
 // A module's two networks flattened into float matrices for estimation, with
-// the input and target standardisations folded into the weights, so a batch
-// costs a handful of small dense products and no allocation per image.
+// the input and target standardisations folded into the weights, so an image
+// costs a handful of small dense layers and no allocation. Each image is
+// evaluated on its own in a fixed order of operations (fused multiply-adds,
+// k ascending), so its result is the same bytes whatever the batch it came
+// in, the thread count or its place in memory.
 // Training keeps the double-precision Mdn/Mlp; this is only their evaluator.
 #include <Eigen/Core>
 

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "features/pca.h"
 #include "synthetic_bank.h"
@@ -130,22 +131,70 @@ TEST_F(BankTest, SoftCombinationLimits) {
   EXPECT_THROW(bank.Estimate(test.images.data(), 2, bad), Error);
 }
 
-TEST_F(BankTest, BatchedThreadedAndSingleAgree) {
+void ExpectSameBytes(const Estimates& a, const Estimates& b, const std::string& what) {
+  EXPECT_EQ(a.features, b.features) << what;
+  EXPECT_EQ(a.errors, b.errors) << what;
+  EXPECT_EQ(a.angles, b.angles) << what;
+  EXPECT_EQ(a.selected, b.selected) << what;
+}
+
+// Rows [r0, r0 + n) of an estimate.
+Estimates Rows(const Estimates& e, size_t r0, size_t n) {
+  Estimates out;
+  out.features = e.features.middleRows(r0, n);
+  out.errors = e.errors.middleRows(r0, n);
+  out.angles = e.angles.middleRows(r0, n);
+  out.selected.assign(e.selected.begin() + r0, e.selected.begin() + r0 + n);
+  return out;
+}
+
+TEST_F(BankTest, BatchSizeAndThreadCountDoNotChangeABit) {
   const auto& test = problem_->test;
   const ModuleBank& bank = problem_->bank;
   const size_t n = test.cls.size();
   EstimateOptions one;
   one.threads = 1;
-  Estimates a = bank.Estimate(test.images.data(), n, one);
-  Estimates b = bank.Estimate(test.images.data(), n);
-  EXPECT_EQ(a.angles, b.angles);  // thread count does not change a single bit
-  EXPECT_EQ(a.selected, b.selected);
-  Estimates single;
-  for (size_t i = 0; i < n; i += 37) {
-    bank.EstimateInto(test.images.data() + i * kPixels, 1, one, &single);
-    EXPECT_EQ(single.selected[0], a.selected[i]);
-    EXPECT_TRUE(single.angles.row(0).isApprox(a.angles.row(i), 1e-4f));
+  const Estimates a = bank.Estimate(test.images.data(), n, one);
+  for (int threads : {0, 2, 3}) {
+    EstimateOptions o;
+    o.threads = threads;
+    ExpectSameBytes(a, bank.Estimate(test.images.data(), n, o), fmt::format("{} threads", threads));
   }
+  // One image at a time, and batches that cut the internal blocks anywhere.
+  for (size_t batch : {size_t(1), size_t(5), size_t(31), size_t(33), size_t(100)}) {
+    Estimates part;
+    for (size_t r0 = 0; r0 < n; r0 += batch) {
+      const size_t rows = std::min(batch, n - r0);
+      bank.EstimateInto(test.images.data() + r0 * kPixels, rows, one, &part);
+      ExpectSameBytes(Rows(a, r0, rows), part, fmt::format("batch {} at row {}", batch, r0));
+      if (HasFailure()) return;
+    }
+  }
+}
+
+TEST_F(BankTest, ConcurrentEstimatesFromOneModelGiveTheSameBytes) {
+  // One loaded model, several std::threads estimating at once (each with its
+  // own OpenMP threads as well): every result equals the one-thread result.
+  const auto& test = problem_->test;
+  const std::string bytes = problem_->bank.SaveToBytes();
+  const ModuleBank bank = ModuleBank::LoadFromBytes(bytes, "mem");
+  const size_t n = test.cls.size();
+  EstimateOptions one;
+  one.threads = 1;
+  const Estimates reference = bank.Estimate(test.images.data(), n, one);
+  constexpr int kThreads = 4;
+  std::vector<Estimates> got(kThreads * 3);
+  std::vector<std::thread> pool;
+  for (int t = 0; t < kThreads; ++t)
+    pool.emplace_back([&, t] {
+      for (int rep = 0; rep < 3; ++rep) {
+        EstimateOptions o;
+        o.threads = 1 + (t + rep) % 2;
+        bank.EstimateInto(test.images.data(), n, o, &got[t * 3 + rep]);
+      }
+    });
+  for (auto& th : pool) th.join();
+  for (size_t i = 0; i < got.size(); ++i) ExpectSameBytes(reference, got[i], fmt::format("run {}", i));
 }
 
 TEST_F(BankTest, SaveLoadRoundTripGivesIdenticalEstimates) {
