@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <Eigen/Dense>
 
 #include "features/top_eigen.h"
@@ -74,6 +76,107 @@ TEST(Pca, SubspaceIterationMatchesTheFullSolver) {
     EXPECT_NEAR(it.values[k], lambda[k], 1e-9);
     EXPECT_GT(std::abs(it.vectors.col(k).dot(q.col(k))), 1 - 1e-7);
   }
+}
+
+// A symmetric matrix whose eigenvalues after the first few are tightly
+// clustered: subspace iteration separates them only slowly.
+Eigen::MatrixXd ClusteredSpectrum(int m, std::mt19937_64& rng) {
+  Eigen::MatrixXd a(m, m);
+  for (Eigen::Index i = 0; i < a.size(); ++i) a.data()[i] = Normal(rng);
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
+  Eigen::MatrixXd q = qr.householderQ();
+  Eigen::VectorXd lambda(m);
+  for (int i = 0; i < m; ++i) lambda[i] = 1.0 - 1e-3 * i / m;
+  return q * lambda.asDiagonal() * q.transpose();
+}
+
+TEST(Pca, SubspaceIterationReportsNonConvergence) {
+  std::mt19937_64 rng(7);
+  Eigen::MatrixXd s = ClusteredSpectrum(200, rng);
+  TopEigenOptions o;
+  o.full_decomposition_limit = 10;
+  o.max_iterations = 3;
+  TopEigen it = TopEigenpairs(s, 5, rng, o);
+  EXPECT_FALSE(it.converged);
+  EXPECT_EQ(it.iterations, 3);
+  EXPECT_GT(it.residual, o.tolerance);
+  // A well separated spectrum converges and says so.
+  o.max_iterations = 300;
+  Eigen::VectorXd lambda(200);
+  for (int i = 0; i < 200; ++i) lambda[i] = std::pow(0.5, i);
+  Eigen::MatrixXd a(200, 200);
+  for (Eigen::Index i = 0; i < a.size(); ++i) a.data()[i] = Normal(rng);
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
+  Eigen::MatrixXd q = qr.householderQ();
+  TopEigen good = TopEigenpairs(q * lambda.asDiagonal() * q.transpose(), 5, rng, o);
+  EXPECT_TRUE(good.converged);
+  EXPECT_LE(good.residual, o.tolerance);
+  o.max_iterations = 0;
+  EXPECT_THROW(TopEigenpairs(s, 5, rng, o), Error);
+}
+
+TEST(Pca, FitFailsWhenTheEigenvectorsDoNotConverge) {
+  // White noise: the covariance spectrum is flat, so 3 iterations are far
+  // from enough; Fit must say so instead of returning a rough basis.
+  std::mt19937_64 noise(3);
+  RowMatrixXf x(400, 60);
+  for (Eigen::Index i = 0; i < x.size(); ++i) x.data()[i] = float(0.5 + 0.1 * Normal(noise));
+  Pca pca(5);
+  TopEigenOptions o;
+  o.full_decomposition_limit = 10;
+  o.max_iterations = 3;
+  pca.set_eigen_options(o);
+  std::mt19937_64 rng(1);
+  try {
+    pca.Fit(x, rng);
+    FAIL() << "no error for an unconverged eigen-decomposition";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("did not converge"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Pca, GramAndCovarianceFormsAgree) {
+  // The same images through both matrices (N x N and P x P) give the same
+  // basis and ratios, each matching the SVD reference; for N < P and N > P.
+  for (auto [n, p] : {std::pair{60, 90}, std::pair{150, 70}}) {
+    RowMatrixXf x = testing::LowRankImages(n, p, 6, 0.05, 11);
+    Eigen::VectorXd evr_ref;
+    Eigen::MatrixXd ref = ReferenceBasis(x, 5, &evr_ref);
+    Pca a(5), b(5);
+    a.set_form(Pca::Form::kGram);
+    b.set_form(Pca::Form::kCovariance);
+    std::mt19937_64 ra(1), rb(1);
+    a.Fit(x, ra);
+    b.Fit(x, rb);
+    for (int k = 0; k < 5; ++k) {
+      const Eigen::VectorXd ak = a.basis().row(k).transpose().cast<double>();
+      const Eigen::VectorXd bk = b.basis().row(k).transpose().cast<double>();
+      EXPECT_GT(std::abs(ak.dot(bk)), 1 - 1e-5) << n << "x" << p << " component " << k;
+      EXPECT_GT(std::abs(ak.dot(ref.row(k).transpose())), 1 - 1e-5) << n << "x" << p << " component " << k;
+    }
+    EXPECT_LT((a.explained_variance_ratio() - evr_ref).lpNorm<Eigen::Infinity>(), 1e-5);
+    EXPECT_LT((b.explained_variance_ratio() - evr_ref).lpNorm<Eigen::Infinity>(), 1e-5);
+  }
+}
+
+TEST(Pca, SameBytesWhateverTheThreadCount) {
+  // Large enough that Eigen would split the products across threads if Fit
+  // let it, and a 1,100-row Gram matrix: past the dense limit, so the
+  // subspace iteration runs too.
+  RowMatrixXf x = testing::LowRankImages(1100, 1200, 8, 0.05, 12);
+  const int saved = omp_get_max_threads();
+  Pca one(6), two(6);
+  std::mt19937_64 r1(1), r2(1);
+  omp_set_num_threads(1);
+  one.Fit(x, r1);
+  const RowMatrixXf f1 = one.Transform(x);
+  omp_set_num_threads(2);
+  two.Fit(x, r2);
+  const RowMatrixXf f2 = two.Transform(x);
+  omp_set_num_threads(saved);
+  EXPECT_EQ(one.basis(), two.basis());
+  EXPECT_EQ(one.mean(), two.mean());
+  EXPECT_EQ(f1, f2);
 }
 
 TEST(Pca, SaveLoadRoundTrip) {
