@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "grasp/digit_angles.h"
 #include "grasp/sampling.h"
 #include "util/error.h"
@@ -61,6 +63,140 @@ bool ActionOptions::IsValid(std::string* error) const {
   if (frames < 3) e = "frames must be at least 3, got " + std::to_string(frames);
   else if (!(sensor_noise_deg >= 0 && sensor_noise_deg <= 30))
     e = "sensor_noise_deg must be in [0, 30], got " + std::to_string(sensor_noise_deg);
+  else if (protocol == GraspProtocol::kPaper) scatter.IsValid(&e);
+  if (error) *error = e;
+  return e.empty();
+}
+
+namespace {
+
+// Paper protocol: the resting posture before the reach, the same nominal
+// posture as RelaxedStart, with `sd` per flexion angle. Half of the finger
+// flexion variance is one factor shared by all fingers (neighbouring MCP and
+// PIP flexion are strongly correlated, Santello et al. 1998); abduction
+// angles get sd / 2.
+JointAngles RestingStart(double sd, std::mt19937_64& rng) {
+  JointAngles a;
+  const double curl = Normal(rng, sd / std::sqrt(2.0)), own = sd / std::sqrt(2.0);
+  a[kThumbCmcFlex] = 20 + Normal(rng, sd);
+  a[kThumbCmcAbd] = 8 + Normal(rng, sd / 2);
+  a[kThumbMcp] = 10 + Normal(rng, sd);
+  a[kThumbIp] = 15 + Normal(rng, sd);
+  const double mcp[4] = {25, 30, 35, 40}, pip[4] = {30, 35, 40, 45};
+  for (int f = 0; f < 4; ++f) {
+    const int base = kIndexMcp + 3 * f;
+    a[base] = mcp[f] + curl + Normal(rng, own);
+    a[base + 1] = pip[f] + curl + Normal(rng, own);
+    a[base + 2] = Normal(rng, sd / 2);
+  }
+  return ClampToLimits(a);
+}
+
+// From the start posture through the widest posture (grip aperture
+// `peak_mm`, reached at `peak_t` of the movement) to act.final_posture;
+// fills act.frames and the aperture figures. Draws the digit timing jitter
+// and the sensor noise from rng, in that order.
+void FillTrajectory(const HandModel& hand, const JointAngles& open, JointAngles start, double peak_mm, double peak_t,
+                    const ActionOptions& options, std::mt19937_64& rng, GraspAction& act) {
+  const JointAngles widest = OpenToAperture(hand, act.final_posture, open, peak_mm);
+  // Where the preshape cannot open that far (the LP index stays curled), the
+  // start moves towards the contact posture so the aperture still rises first.
+  const double widest_mm = GripApertureMm(hand, widest);
+  const JointAngles relaxed = start;
+  for (double mu = 0.9; mu > 0 && GripApertureMm(hand, start) > widest_mm - 10; mu -= 0.1)
+    start = act.final_posture + mu * (relaxed - act.final_posture);
+  act.planned_peak_aperture_mm = widest_mm;
+  act.planned_peak_fraction = peak_t;
+  double digit_t[kNumDigits];
+  for (int d = 0; d < kNumDigits; ++d) {
+    // Thumb and index set the aperture and move closely together; the other
+    // fingers are looser in time.
+    const double jitter = d <= 1 ? std::clamp(Normal(rng, 0.008), -0.015, 0.015)
+                                 : std::clamp(Normal(rng, 0.03), -0.06, 0.06);
+    digit_t[d] = peak_t + jitter;
+  }
+
+  const int nf = options.frames;
+  act.frames.resize(nf);
+  std::vector<double> aperture(nf);
+  for (int k = 0; k < nf; ++k) {
+    const double t = double(k) / (nf - 1);
+    JointAngles a;
+    for (int d = 0; d < kNumDigits; ++d) {
+      const double tp = digit_t[d];
+      for (int i : DigitAngleIndices(Digit(d))) {
+        a[i] = t <= tp ? start[i] + (widest[i] - start[i]) * MinJerk(t / tp)
+                       : widest[i] + (act.final_posture[i] - widest[i]) * MinJerk((t - tp) / (1 - tp));
+      }
+    }
+    // Glove sensor noise, saturating at the calibrated range like a real glove.
+    for (int i = 0; i < kNumAngles; ++i) a[i] += Normal(rng, options.sensor_noise_deg);
+    act.frames[k] = ClampToLimits(a);
+    aperture[k] = GripApertureMm(hand, act.frames[k]);
+  }
+  act.peak_aperture_fraction =
+      double(std::max_element(aperture.begin(), aperture.end()) - aperture.begin()) / (nf - 1);
+}
+
+bool IsFlexion(int i) { return i < kIndexMcp ? i != kThumbCmcAbd : (i - kIndexMcp) % 3 != 2; }
+
+// The paper's protocol: one object, one intended grasp, repeated; every
+// difference between two actions is a draw of options.scatter.
+GraspAction GeneratePaperAction(const HandModel& hand, const GraspClass& grasp, const ActionOptions& options,
+                                std::mt19937_64& rng) {
+  if (grasp.min_size_mm != grasp.max_size_mm)
+    Fail("grasp class {} is not a paper-protocol class (it draws its object size)", grasp.name);
+  const TrialScatter& sc = options.scatter;
+  GraspAction act;
+  const double size_mm = grasp.min_size_mm;
+  // Each digit's whole closing path is offset by this trial's error: the
+  // contact digits then stop where they touch, the others end at the
+  // offset resting posture. Non-contact flexion shares one factor (half the
+  // variance), as in RestingStart.
+  JointAngles open = grasp.open, target = grasp.closed;
+  const double curl = Normal(rng, sc.final_other_deg / std::sqrt(2.0));
+  for (int d = 0; d < kNumDigits; ++d) {
+    const bool contact = grasp.MakesContact(Digit(d));
+    for (int i : DigitAngleIndices(Digit(d))) {
+      const double e = contact ? Normal(rng, sc.final_contact_deg)
+                               : IsFlexion(i) ? curl + Normal(rng, sc.final_other_deg / std::sqrt(2.0))
+                                              : Normal(rng, sc.final_other_deg);
+      open[i] += e;
+      target[i] += e;
+    }
+  }
+  open = ClampToLimits(open);
+  target = ClampToLimits(target);
+  act.object = PlaceObjectPaper(hand, grasp, sc, rng);
+  act.final_posture = CloseOnObject(hand, grasp, act.object, open, target);
+
+  const JointAngles start = RestingStart(sc.start_flex_deg, rng);
+  // Peak aperture: 0.8 mm per mm of object size plus a margin, as in the
+  // varied generator, with this trial's scatter; always wider than where
+  // the hand starts and ends.
+  const double peak_mm =
+      std::max({0.8 * size_mm + 40 + Normal(rng, sc.peak_aperture_mm), GripApertureMm(hand, start) + 12,
+                GripApertureMm(hand, act.final_posture) + 12});
+  // Time of peak aperture about two thirds of the movement (Jeannerod 1984),
+  // kept within 0.5-0.85 (more than 4 SD at the default scatter).
+  const double peak_t = std::clamp(2.0 / 3 + Normal(rng, sc.peak_time), 0.5, 0.85);
+  FillTrajectory(hand, open, start, peak_mm, peak_t, options, rng, act);
+  return act;
+}
+
+}  // namespace
+
+bool TrialScatter::IsValid(std::string* error) const {
+  std::string e;
+  auto check = [&](const char* name, double v, double hi) {
+    if (e.empty() && !(v >= 0 && v <= hi)) e = fmt::format("scatter {} must be in [0, {}], got {}", name, hi, v);
+  };
+  check("placement_mm", placement_mm, 20);
+  check("peak_aperture_mm", peak_aperture_mm, 20);
+  check("peak_time", peak_time, 0.1);
+  check("start_flex_deg", start_flex_deg, 20);
+  check("final_contact_deg", final_contact_deg, 20);
+  check("final_other_deg", final_other_deg, 20);
   if (error) *error = e;
   return e.empty();
 }
@@ -69,6 +205,7 @@ GraspAction GenerateAction(const HandModel& hand, const GraspClass& grasp, const
                            std::mt19937_64& rng) {
   std::string why;
   if (!options.IsValid(&why)) Fail("action options: {}", why);
+  if (options.protocol == GraspProtocol::kPaper) return GeneratePaperAction(hand, grasp, options, rng);
   GraspAction act;
 
   // Object and the hand's intent for this trial. Draw order is fixed: the
@@ -100,43 +237,8 @@ GraspAction GenerateAction(const HandModel& hand, const GraspClass& grasp, const
   // The hand always opens wider than where it starts and ends.
   const double peak_mm = std::max({0.8 * size_mm + 40 + Normal(rng, 4), GripApertureMm(hand, start) + 12,
                                    GripApertureMm(hand, act.final_posture) + 12});
-  const JointAngles widest = OpenToAperture(hand, act.final_posture, open, peak_mm);
-  // Where the preshape cannot open that far (the LP index stays curled), the
-  // start moves towards the contact posture so the aperture still rises first.
-  const double widest_mm = GripApertureMm(hand, widest);
-  const JointAngles relaxed = start;
-  for (double mu = 0.9; mu > 0 && GripApertureMm(hand, start) > widest_mm - 10; mu -= 0.1)
-    start = act.final_posture + mu * (relaxed - act.final_posture);
   const double peak_t = Uniform(rng, 0.63, 0.71);
-  double digit_t[kNumDigits];
-  for (int d = 0; d < kNumDigits; ++d) {
-    // Thumb and index set the aperture and move closely together; the other
-    // fingers are looser in time.
-    const double jitter = d <= 1 ? std::clamp(Normal(rng, 0.008), -0.015, 0.015)
-                                 : std::clamp(Normal(rng, 0.03), -0.06, 0.06);
-    digit_t[d] = peak_t + jitter;
-  }
-
-  const int nf = options.frames;
-  act.frames.resize(nf);
-  std::vector<double> aperture(nf);
-  for (int k = 0; k < nf; ++k) {
-    const double t = double(k) / (nf - 1);
-    JointAngles a;
-    for (int d = 0; d < kNumDigits; ++d) {
-      const double tp = digit_t[d];
-      for (int i : DigitAngleIndices(Digit(d))) {
-        a[i] = t <= tp ? start[i] + (widest[i] - start[i]) * MinJerk(t / tp)
-                       : widest[i] + (act.final_posture[i] - widest[i]) * MinJerk((t - tp) / (1 - tp));
-      }
-    }
-    // Glove sensor noise, saturating at the calibrated range like a real glove.
-    for (int i = 0; i < kNumAngles; ++i) a[i] += Normal(rng, options.sensor_noise_deg);
-    act.frames[k] = ClampToLimits(a);
-    aperture[k] = GripApertureMm(hand, act.frames[k]);
-  }
-  act.peak_aperture_fraction =
-      double(std::max_element(aperture.begin(), aperture.end()) - aperture.begin()) / (nf - 1);
+  FillTrajectory(hand, open, start, peak_mm, peak_t, options, rng, act);
   return act;
 }
 

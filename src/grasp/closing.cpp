@@ -95,6 +95,21 @@ JointAngles CloseOnObject(const HandModel& hand, const GraspClass& grasp, const 
       while (s < 1 && search.Clearance(Along(from, from, out, idx, s)) < 0) s += 1.0 / 16;
       from = Along(from, from, out, idx, std::min(s, 1.0));
     }
+    if (grasp.proximal_first) {
+      // Joint by joint from the base: each stage moves its joints towards
+      // the target until the digit touches, then the next joint takes over,
+      // so the proximal phalanx rests on the object and the distal ones
+      // curl round it.
+      const std::vector<std::vector<int>> stages =
+          d == Digit::kThumb ? std::vector<std::vector<int>>{{kThumbCmcFlex, kThumbCmcAbd}, {kThumbMcp}, {kThumbIp}}
+                             : std::vector<std::vector<int>>{{idx[0], idx[2]}, {idx[1]}};
+      a = from;
+      for (const std::vector<int>& stage : stages) {
+        const JointAngles start = a;
+        a = Along(start, start, target, stage, search.FirstTouch(start, start, target, stage, touched));
+      }
+      continue;
+    }
     a = Along(from, from, target, idx, search.FirstTouch(from, from, target, idx, touched));
     if (grasp.wrap && touched) {
       // Wrap: the distal joint alone continues to its limit or the next touch.

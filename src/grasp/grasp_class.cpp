@@ -86,7 +86,72 @@ std::vector<GraspClass> BuildTable() {
   return t;
 }
 
+// The paper's protocol (one object per class, the same grasp repeated):
+// PG pinches the wall of one pen cup between the thumb pad and the index and
+// middle pads, palm clear; WH holds one tennis ball against the palm, the
+// digits wrapped round it joint by joint from the base. Postures and the
+// object offsets were found by a search on the default hand (see README,
+// "The data engine"); tests/grasp check the contacts they give.
+std::vector<GraspClass> BuildPaperTable() {
+  const std::vector<Digit> all = {Digit::kThumb, Digit::kIndex, Digit::kMiddle, Digit::kRing, Digit::kPinky};
+  std::vector<GraspClass> t;
+  GraspClass pg;
+  pg.name = "PG";
+  pg.description = "precision grip of one pen cup (80 mm cylinder): thumb pad against index and middle pads";
+  pg.shape = ObjectShape::kCylinder;
+  pg.min_size_mm = pg.max_size_mm = 80;
+  pg.cylinder_length_mm = 100;
+  pg.contact_digits = {Digit::kThumb, Digit::kIndex, Digit::kMiddle};
+  pg.placement = Placement::kPads;
+  // The pinch found by the search: thumb 9.1, 27.8, 2.2, -5.0; index 25.6,
+  // 15.1, 4.0; middle 34.3, 16.9, 7.7 (pads within 1.2 mm of the wall, 76 mm
+  // apart, palm skin 21 mm clear; the ring resting at 55/65 touches the cup
+  // too). The closing paths pass through it at s = 1 / 1.4 from the open
+  // hand, whose thumb lies low and wide of the cup.
+  pg.open = Posture({-10, 18, -10, -10, -5, 0, 4.0, -5, 0, 7.7, 15, 15, 0, 20, 20, 5});
+  pg.closed = Posture({16.7, 31.7, 7.1, -3.0, 37.8, 21.1, 4.0, 50.0, 23.7, 7.7, 55, 65, 0, 60, 65, 0});
+  pg.object_offset_mm[0] = 79.5;
+  pg.object_offset_mm[1] = 64.5;
+  pg.object_offset_mm[2] = 36.2;
+  pg.object_axis_deg[0] = 30.4;
+  pg.object_axis_deg[1] = -2.6;
+  t.push_back(pg);
+
+  GraspClass wh;
+  wh.name = "WH";
+  wh.description = "whole-hand grasp of one tennis ball (67 mm) wrapped against the palm";
+  wh.shape = ObjectShape::kSphere;
+  wh.min_size_mm = wh.max_size_mm = 67;
+  wh.contact_digits = all;
+  wh.placement = Placement::kPalm;
+  wh.open = Posture({-15, 10, 0, 0, 0, 0, 8, 0, 0, 0, 0, 0, 5, 0, 0, 12});
+  wh.closed = Posture({45, 45, 50, 80, 90, 110, 3, 90, 110, 0, 90, 110, 3, 90, 110, 8});
+  wh.proximal_first = true;
+  // Centre 12 mm short of the knuckle line (27.4 mm distal of the palm
+  // centre), as the varied WH (5-20 mm): the proximal phalanges then reach
+  // the ball before the fingertips do.
+  wh.object_offset_mm[1] = 27;
+  t.push_back(wh);
+  return t;
+}
+
+int IndexIn(const std::vector<GraspClass>& t, const std::string& name, GraspProtocol protocol) {
+  for (size_t i = 0; i < t.size(); ++i)
+    if (t[i].name == name) return int(i);
+  std::string known;
+  for (const GraspClass& g : t) known += (known.empty() ? "" : ", ") + g.name;
+  Fail("unknown grasp class '{}' for the {} data set (known: {})", name, GraspProtocolToString(protocol), known);
+}
+
 }  // namespace
+
+const char* GraspProtocolToString(GraspProtocol p) {
+  switch (p) {
+    case GraspProtocol::kVaried: return "varied";
+    case GraspProtocol::kPaper: return "paper";
+  }
+  return "?";
+}
 
 const char* ObjectShapeToString(ObjectShape s) {
   switch (s) {
@@ -115,5 +180,16 @@ int GraspClassIndex(const std::string& name) {
 }
 
 const GraspClass& FindGraspClass(const std::string& name) { return GraspClasses()[GraspClassIndex(name)]; }
+
+const std::vector<GraspClass>& GraspClasses(GraspProtocol protocol) {
+  if (protocol == GraspProtocol::kVaried) return GraspClasses();
+  static const std::vector<GraspClass> paper = BuildPaperTable();
+  return paper;
+}
+
+const GraspClass& FindGraspClass(const std::string& name, GraspProtocol protocol) {
+  const std::vector<GraspClass>& t = GraspClasses(protocol);
+  return t[IndexIn(t, name, protocol)];
+}
 
 }  // namespace grasptune

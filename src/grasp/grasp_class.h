@@ -11,6 +11,13 @@ namespace grasptune {
 enum class ObjectShape { kSphere, kCylinder };
 const char* ObjectShapeToString(ObjectShape s);
 
+// Which table of classes a data set draws from (see dataset_presets.h):
+//   kVaried  object size and placement drawn per action (the original generator)
+//   kPaper   the paper's protocol: one object per class, the same grasp repeated
+//            with a person's trial-to-trial scatter (TrialScatter in action.h)
+enum class GraspProtocol { kVaried, kPaper };
+const char* GraspProtocolToString(GraspProtocol p);
+
 // How the object sits relative to the hand (armature frame of the rest hand).
 enum class Placement {
   kPalm,       // centred on the palm normal at knuckle level (power grasps)
@@ -35,6 +42,19 @@ struct GraspClass {
   // Power grasps: after the first touch the distal joints (PIP, thumb IP)
   // keep flexing until they touch too, so the digit wraps the object.
   bool wrap = false;
+  // Proximal-first wrap (paper WH): each digit closes joint by joint from
+  // the base, every joint until its digit touches the object, so the
+  // proximal phalanx lies on the object before the distal joints curl round
+  // it (fingers: MCP and abduction, then PIP; thumb: CMC, then MCP, then IP).
+  bool proximal_first = false;
+  // Paper protocol: where the one object sits, as the offset of its centre
+  // from the rest palm centre along (palm normal, finger axis, across the
+  // palm towards the thumb), millimetres; cylinders lie along the across
+  // axis turned by object_axis_deg[0] about the palm normal, then by
+  // object_axis_deg[1] about the finger axis. kPalm: the centre then slides
+  // out along the palm normal until the object rests on the palm.
+  double object_offset_mm[3] = {0, 0, 0};
+  double object_axis_deg[2] = {0, 0};
   // Per-action variability: SD of Gaussian perturbations of `open`, and of
   // the flexion shared by all non-contact digits (one factor, as MCP and PIP
   // flexion of neighbouring fingers are strongly correlated in people), plus
@@ -50,5 +70,12 @@ const std::vector<GraspClass>& GraspClasses();
 // Throws Error listing the known classes when `name` is unknown.
 const GraspClass& FindGraspClass(const std::string& name);
 int GraspClassIndex(const std::string& name);  // index in GraspClasses(), throws like Find
+// The table of a protocol: kVaried is GraspClasses(); kPaper holds the
+// paper's two classes only, one object each (min size == max size): PG a pen
+// cup pinched by the thumb, index and middle pads, WH a tennis ball wrapped
+// against the palm. FindGraspClass throws Error naming the protocol's
+// classes when `name` is not among them.
+const std::vector<GraspClass>& GraspClasses(GraspProtocol protocol);
+const GraspClass& FindGraspClass(const std::string& name, GraspProtocol protocol);
 
 }  // namespace grasptune

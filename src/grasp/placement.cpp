@@ -70,6 +70,67 @@ std::vector<int> AllVertices(const HandModel& hand) {
 
 }  // namespace
 
+void HandAxes(const HandModel& hand, Eigen::Vector3d& normal, Eigen::Vector3d& fingers, Eigen::Vector3d& across) {
+  const auto rest = hand.JointTransforms(JointAngles::Zero());
+  normal = hand.palm_normal().cast<double>();
+  fingers = hand.finger_axis().cast<double>();
+  const Eigen::Vector3d radial = (rest[hand.JointIndex("index-finger-phalanx-proximal")].translation() -
+                                  rest[hand.JointIndex("pinky-finger-phalanx-proximal")].translation())
+                                     .cast<double>();
+  across = normal.cross(fingers);
+  if (across.dot(radial) < 0) across = -across;
+}
+
+GraspObject NominalObject(const HandModel& hand, const GraspClass& grasp) {
+  if (grasp.min_size_mm != grasp.max_size_mm || grasp.placement == Placement::kIndexSide)
+    Fail("grasp class {} has no nominal object (not a paper-protocol class)", grasp.name);
+  Eigen::Vector3d n, f, across;
+  HandAxes(hand, n, f, across);
+  GraspObject obj;
+  obj.shape = grasp.shape;
+  obj.radius = 0.5 * grasp.min_size_mm * kMm;
+  obj.half_length = 0.5 * grasp.cylinder_length_mm * kMm;
+  obj.axis = (Eigen::AngleAxisd(grasp.object_axis_deg[0] * kDeg, n) *
+              Eigen::AngleAxisd(grasp.object_axis_deg[1] * kDeg, f) * across)
+                 .normalized();
+  const double* o = grasp.object_offset_mm;
+  obj.center = hand.palm_center().cast<double>() + kMm * (o[0] * n + o[1] * f + o[2] * across);
+  return obj;
+}
+
+GraspObject PlaceObjectPaper(const HandModel& hand, const GraspClass& grasp, const TrialScatter& scatter,
+                             std::mt19937_64& rng) {
+  GraspObject obj = NominalObject(hand, grasp);
+  Eigen::Vector3d n, f, across;
+  HandAxes(hand, n, f, across);
+  // Fixed draw order: normal, fingers, across.
+  const double dn = Normal(rng, scatter.placement_mm), df = Normal(rng, scatter.placement_mm),
+               da = Normal(rng, scatter.placement_mm);
+  obj.center += kMm * (dn * n + df * f + da * across);
+  if (grasp.placement == Placement::kPalm) {
+    // Held against the palm: from its offset (inside the hand, whatever
+    // the normal draw) the object slides out along the palm normal until
+    // it rests on the open hand.
+    obj.center -= kMm * dn * n;
+    SlideToGap(hand, grasp.open, AllVertices(hand), n, 0.5 * kMm, obj);
+  }
+  return obj;
+}
+
+std::vector<int> PalmSkinVertices(const HandModel& hand) {
+  std::vector<char> digit(hand.bind_mesh().num_vertices(), 0);
+  for (int d = 0; d < kNumDigits; ++d)
+    for (int v : hand.DigitVertices(Digit(d))) digit[v] = 1;
+  std::vector<int> ids;
+  for (int v = 0; v < int(digit.size()); ++v)
+    if (!digit[v]) ids.push_back(v);
+  return ids;
+}
+
+double PalmGapMm(const HandModel& hand, const JointAngles& angles, const GraspObject& object) {
+  return Clearance(hand, angles, PalmSkinVertices(hand), object) / kMm;
+}
+
 JointAngles ThumbTucked(const JointAngles& a) {
   JointAngles t = a;
   for (int i : {kThumbCmcFlex, kThumbCmcAbd, kThumbMcp, kThumbIp}) t[i] = AngleLimits()[i].lo;
