@@ -23,6 +23,12 @@ void Dataset::Reserve(size_t n) {
   view_elevation_deg.reserve(n);
 }
 
+const ActionObject* Dataset::FindObject(int32_t c, int32_t a) const {
+  for (const ActionObject& o : objects)
+    if (o.grasp_class == c && o.action == a) return &o;
+  return nullptr;
+}
+
 void Dataset::Validate(const std::string& source) const {
   const size_t n = size();
   auto check_length = [&](const char* name, size_t have, size_t want) {
@@ -46,6 +52,19 @@ void Dataset::Validate(const std::string& source) const {
            grasp_class[i], class_names.size());
     if (action[i] < 0 || frame[i] < 0)
       Fail("data set '{}': frame {} has a negative action or frame index", source, i);
+  }
+  for (size_t k = 0; k < objects.size(); ++k) {
+    const ActionObject& o = objects[k];
+    if (o.grasp_class < 0 || size_t(o.grasp_class) >= class_names.size() || o.action < 0)
+      Fail("data set '{}': object {} names grasp_class {} action {}, which does not exist", source, k,
+           o.grasp_class, o.action);
+    if (o.shape < 0 || size_t(o.shape) >= object_shape_names.size())
+      Fail("data set '{}': object {} has shape {}, but there are {} shape names", source, k, o.shape,
+           object_shape_names.size());
+    bool finite = std::isfinite(o.size_mm) && std::isfinite(o.length_mm) && o.size_mm > 0 && o.length_mm >= 0;
+    for (int j = 0; j < 3; ++j) finite = finite && std::isfinite(o.center_mm[j]) && std::isfinite(o.axis[j]);
+    if (!finite)
+      Fail("data set '{}': object {} has a non-finite or non-positive size, length, centre or axis", source, k);
   }
   for (size_t i = 0; i < joints.size(); ++i)
     if (!std::isfinite(joints[i]))

@@ -56,6 +56,31 @@ void WriteDataset(const fs::path& path, const Dataset& data) {
     floats("view_elevation_deg", data.view_elevation_deg);
     ints("action", data.action);
     ints("frame", data.frame);
+    if (!data.objects.empty()) {
+      // Per action: the grasped object (see dataset.h).
+      const hsize_t na = data.objects.size();
+      std::vector<int32_t> cls(na), act(na), shape(na);
+      std::vector<float> size(na), length(na), center(3 * na), axis(3 * na);
+      for (hsize_t k = 0; k < na; ++k) {
+        const ActionObject& o = data.objects[k];
+        cls[k] = o.grasp_class, act[k] = o.action, shape[k] = o.shape;
+        size[k] = o.size_mm, length[k] = o.length_mm;
+        for (int j = 0; j < 3; ++j) center[3 * k + j] = o.center_mm[j], axis[3 * k + j] = o.axis[j];
+      }
+      auto per_action = [&](const char* key, hid_t ft, hid_t mt, hsize_t cols, const void* v) {
+        std::vector<hsize_t> dims{na};
+        if (cols) dims.push_back(cols);
+        h5::WriteArray(f, key, ft, mt, dims, v, {}, 0, name);
+      };
+      per_action("object_grasp_class", H5T_STD_I32LE, H5T_NATIVE_INT32, 0, cls.data());
+      per_action("object_action", H5T_STD_I32LE, H5T_NATIVE_INT32, 0, act.data());
+      per_action("object_shape", H5T_STD_I32LE, H5T_NATIVE_INT32, 0, shape.data());
+      per_action("object_size_mm", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, 0, size.data());
+      per_action("object_length_mm", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, 0, length.data());
+      per_action("object_center_mm", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, 3, center.data());
+      per_action("object_axis", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, 3, axis.data());
+      h5::WriteStringArrayAttribute(f, "object_shape_names", data.object_shape_names, name);
+    }
     h5::WriteStringArrayAttribute(f, "joint_names", data.joint_names, name);
     h5::WriteStringArrayAttribute(f, "class_names", data.class_names, name);
     h5::WriteStringAttribute(f, "generator_options", data.generator_options_json, name);
@@ -116,6 +141,46 @@ Dataset ReadDataset(const fs::path& path) {
   h5::ReadArray(f, "action", H5T_NATIVE_INT32, d.action.data(), name);
   h5::ReadArray(f, "frame", H5T_NATIVE_INT32, d.frame.data(), name);
 
+  // Objects: all seven datasets or none (files from before grasptune stored
+  // them load without objects).
+  const char* object_keys[] = {"object_grasp_class", "object_action", "object_shape", "object_size_mm",
+                               "object_length_mm", "object_center_mm", "object_axis"};
+  int present = 0;
+  for (const char* key : object_keys) present += h5::Exists(f, key) ? 1 : 0;
+  if (present != 0 && present != 7)
+    Fail("data set file '{}': has {} of the 7 object_* datasets; a file holds all of them or none", name,
+         present);
+  if (present == 7) {
+    const auto od = h5::Dims(f, "object_grasp_class", name);
+    if (od.size() != 1) Fail("data set file '{}': dataset 'object_grasp_class' must have shape [A]", name);
+    const hsize_t na = od[0];
+    for (const char* key : object_keys) {
+      const bool vec = std::string(key) == "object_center_mm" || std::string(key) == "object_axis";
+      const std::vector<hsize_t> want = vec ? std::vector<hsize_t>{na, 3} : std::vector<hsize_t>{na};
+      if (h5::Dims(f, key, name) != want)
+        Fail("data set file '{}': dataset '{}' must have shape [{}{}] like object_grasp_class", name, key, na,
+             vec ? ",3" : "");
+    }
+    std::vector<int32_t> cls(na), act(na), shape(na);
+    std::vector<float> size(na), length(na), center(3 * na), axis(3 * na);
+    h5::ReadArray(f, "object_grasp_class", H5T_NATIVE_INT32, cls.data(), name);
+    h5::ReadArray(f, "object_action", H5T_NATIVE_INT32, act.data(), name);
+    h5::ReadArray(f, "object_shape", H5T_NATIVE_INT32, shape.data(), name);
+    h5::ReadArray(f, "object_size_mm", H5T_NATIVE_FLOAT, size.data(), name);
+    h5::ReadArray(f, "object_length_mm", H5T_NATIVE_FLOAT, length.data(), name);
+    h5::ReadArray(f, "object_center_mm", H5T_NATIVE_FLOAT, center.data(), name);
+    h5::ReadArray(f, "object_axis", H5T_NATIVE_FLOAT, axis.data(), name);
+    d.objects.resize(na);
+    for (hsize_t k = 0; k < na; ++k) {
+      ActionObject& o = d.objects[k];
+      o.grasp_class = cls[k], o.action = act[k], o.shape = shape[k];
+      o.size_mm = size[k], o.length_mm = length[k];
+      for (int j = 0; j < 3; ++j) o.center_mm[j] = center[3 * k + j], o.axis[j] = axis[3 * k + j];
+    }
+    if (!h5::HasAttribute(f, "object_shape_names"))
+      Fail("data set file '{}': object datasets without the 'object_shape_names' attribute", name);
+    d.object_shape_names = h5::ReadStringArrayAttribute(f, "object_shape_names", name);
+  }
   d.joint_names = h5::ReadStringArrayAttribute(f, "joint_names", name);
   d.class_names = h5::ReadStringArrayAttribute(f, "class_names", name);
   if (h5::HasAttribute(f, "generator_options"))

@@ -13,9 +13,15 @@ const std::vector<std::string>& DatasetPresetNames() {
 }
 
 GenerateOptions DatasetPreset(const std::string& name) {
-  GenerateOptions o;
+  GenerateOptions o;  // PG, WH x 9 views x 20 actions x 60 frames, 1 degree sensor noise
   if (name == "varied") return o;
-  if (name == "paper") return o;  // interim: the paper protocol's options replace this (issue 7)
+  if (name == "paper") {
+    // One pen cup and one tennis ball, each grasped 20 times with the
+    // trial-to-trial scatter of TrialScatter's defaults (sources: README).
+    o.action.protocol = GraspProtocol::kPaper;
+    o.action.scatter = TrialScatter{};
+    return o;
+  }
   Fail("unknown data set '{}' (known: {})", name, fmt::join(DatasetPresetNames(), ", "));
 }
 

@@ -78,7 +78,7 @@ Dataset GenerateDataset(const GenerateOptions& options, GenerateSummary* summary
   ParallelFor(num_actions, threads, [&](long a) {
     const std::string& name = options.classes[a / per_class];
     std::mt19937_64 rng(ActionSeed(options.seed, name, int(a % per_class)));
-    actions[a] = GenerateAction(hand, FindGraspClass(name), options.action, rng);
+    actions[a] = GenerateAction(hand, FindGraspClass(name, options.action.protocol), options.action, rng);
     GT_CHECK(long(actions[a].frames.size()) == num_frames);
     if (options.render_object) objects[a] = actions[a].object.Tessellate();
   });
@@ -90,6 +90,18 @@ Dataset GenerateDataset(const GenerateOptions& options, GenerateSummary* summary
   d.class_names = options.classes;
   for (const auto& n : AngleNames()) d.joint_names.emplace_back(n);
   d.generator_options_json = options.ToJson();
+  d.object_shape_names = {ObjectShapeToString(ObjectShape::kSphere), ObjectShapeToString(ObjectShape::kCylinder)};
+  d.objects.resize(num_actions);
+  for (long a = 0; a < num_actions; ++a) {
+    const GraspObject& g = actions[a].object;
+    ActionObject& o = d.objects[a];
+    o.grasp_class = int32_t(a / per_class);
+    o.action = int32_t(a % per_class);
+    o.shape = g.shape == ObjectShape::kSphere ? 0 : 1;
+    o.size_mm = float(2000 * g.radius);
+    o.length_mm = g.shape == ObjectShape::kCylinder ? float(2000 * g.half_length) : 0.f;
+    for (int j = 0; j < 3; ++j) o.center_mm[j] = float(1000 * g.center[j]), o.axis[j] = float(g.axis[j]);
+  }
   d.seed = options.seed;
   d.version = kVersion;
   d.images.resize(size_t(total) * d.pixels_per_image());

@@ -10,9 +10,9 @@
 namespace grasptune {
 
 namespace {
-std::string KnownClasses() {
+std::string KnownClasses(GraspProtocol protocol) {
   std::string out;
-  for (const auto& c : GraspClasses()) out += (out.empty() ? "" : ", ") + c.name;
+  for (const auto& c : GraspClasses(protocol)) out += (out.empty() ? "" : ", ") + c.name;
   return out;
 }
 }  // namespace
@@ -22,13 +22,15 @@ bool GenerateOptions::IsValid(std::string* error) const {
     if (error) *error = std::move(message);
     return false;
   };
-  if (classes.empty()) return fail("no grasp classes given (known: " + KnownClasses() + ")");
+  const GraspProtocol protocol = action.protocol;
+  if (classes.empty()) return fail("no grasp classes given (known: " + KnownClasses(protocol) + ")");
   std::set<std::string> seen;
   for (const auto& name : classes) {
     bool known = false;
-    for (const auto& c : GraspClasses()) known = known || c.name == name;
+    for (const auto& c : GraspClasses(protocol)) known = known || c.name == name;
     if (!known)
-      return fail(fmt::format("unknown grasp class '{}' (known: {})", name, KnownClasses()));
+      return fail(fmt::format("unknown grasp class '{}' for the {} data set (known: {})", name,
+                              GraspProtocolToString(protocol), KnownClasses(protocol)));
     if (!seen.insert(name).second) return fail(fmt::format("grasp class '{}' given twice", name));
   }
   if (azimuths_deg.empty()) return fail("no view azimuths given (empty view range)");
@@ -62,6 +64,13 @@ std::string GenerateOptions::ToJson() const {
   j["actions"] = actions;
   j["frames"] = action.frames;
   j["sensor_noise_deg"] = action.sensor_noise_deg;
+  j["dataset"] = GraspProtocolToString(action.protocol);
+  if (action.protocol == GraspProtocol::kPaper) {
+    const TrialScatter& s = action.scatter;
+    j["scatter"] = {{"placement_mm", s.placement_mm},           {"peak_aperture_mm", s.peak_aperture_mm},
+                    {"peak_time", s.peak_time},                 {"start_flex_deg", s.start_flex_deg},
+                    {"final_contact_deg", s.final_contact_deg}, {"final_other_deg", s.final_other_deg}};
+  }
   j["render"] = {{"width", render.width},          {"height", render.height},
                  {"fov_deg", render.fov_deg},      {"distance_m", render.distance_m},
                  {"supersample", render.supersample}, {"ambient", render.ambient}};

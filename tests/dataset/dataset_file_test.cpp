@@ -61,6 +61,25 @@ void ExpectEqual(const Dataset& a, const Dataset& b) {
   EXPECT_EQ(a.generator_options_json, b.generator_options_json);
   EXPECT_EQ(a.seed, b.seed);
   EXPECT_EQ(a.version, b.version);
+  EXPECT_EQ(a.objects, b.objects);
+  EXPECT_EQ(a.object_shape_names, b.object_shape_names);
+}
+
+// Per-action objects for MakeDataset's labels (2 classes x 3 actions).
+void AddObjects(Dataset& d) {
+  d.object_shape_names = {"sphere", "cylinder"};
+  for (int c = 0; c < 2; ++c)
+    for (int a = 0; a < 3; ++a) {
+      ActionObject o;
+      o.grasp_class = c;
+      o.action = a;
+      o.shape = c == 0 ? 1 : 0;
+      o.size_mm = c == 0 ? 80.f : 67.f;
+      o.length_mm = c == 0 ? 100.f : 0.f;
+      o.center_mm = {1.5f * a - 20, 90.25f + c, -33.125f};
+      o.axis = {0.6f, 0.f, 0.8f};
+      d.objects.push_back(o);
+    }
 }
 
 bool HavePythonH5py() {
@@ -91,6 +110,75 @@ TEST(DatasetFile, RoundTripKeepsEveryField) {
   fs::path path = TempDir() / "round.h5";
   WriteDataset(path, d);
   ExpectEqual(d, ReadDataset(path));
+  fs::remove(path);
+}
+
+TEST(DatasetFile, ObjectsRoundTrip) {
+  Dataset d = MakeDataset(42, 3, 4, 11);
+  AddObjects(d);
+  fs::path path = TempDir() / "objects.h5";
+  WriteDataset(path, d);
+  const Dataset r = ReadDataset(path);
+  ExpectEqual(d, r);
+  ASSERT_EQ(r.objects.size(), 6u);
+  const ActionObject* o = r.FindObject(1, 2);
+  ASSERT_NE(o, nullptr);
+  EXPECT_EQ(r.object_shape_names[o->shape], "sphere");
+  EXPECT_EQ(o->size_mm, 67.f);
+  EXPECT_EQ(o->center_mm[0], -17.f);
+  EXPECT_EQ(r.FindObject(2, 0), nullptr);
+  fs::remove(path);
+}
+
+TEST(DatasetFile, FilesWithoutObjectsStillLoad) {
+  // Files written before objects were stored have no object_* datasets.
+  Dataset d = MakeDataset(10, 3, 4, 12);
+  fs::path path = TempDir() / "old.h5";
+  WriteDataset(path, d);
+  const Dataset r = ReadDataset(path);
+  EXPECT_TRUE(r.objects.empty());
+  EXPECT_TRUE(r.object_shape_names.empty());
+  EXPECT_EQ(r.FindObject(0, 0), nullptr);
+  fs::remove(path);
+}
+
+TEST(DatasetFile, BadObjectsAreErrors) {
+  Dataset d = MakeDataset(10, 3, 4, 13);
+  AddObjects(d);
+  d.objects[2].shape = 5;
+  EXPECT_NE(ErrorOf([&] { d.Validate("x"); }).find("object 2 has shape 5"), std::string::npos);
+  d.objects[2].shape = 0;
+  d.objects[3].grasp_class = 7;
+  EXPECT_NE(ErrorOf([&] { d.Validate("x"); }).find("object 3"), std::string::npos);
+  d.objects[3].grasp_class = 1;
+  d.objects[4].center_mm[1] = NAN;
+  EXPECT_NE(ErrorOf([&] { d.Validate("x"); }).find("object 4"), std::string::npos);
+}
+
+TEST(DatasetFile, PartialObjectDatasetsAreNamed) {
+  if (!HavePythonH5py()) GTEST_SKIP() << "/usr/bin/python3 with h5py not available";
+  Dataset d = MakeDataset(10, 3, 4, 14);
+  AddObjects(d);
+  fs::path path = TempDir() / "partial_objects.h5";
+  WriteDataset(path, d);
+  ASSERT_EQ(RunPython("f = h5py.File('" + path.string() + "', 'r+'); del f['object_axis']"), 0);
+  const std::string e = ErrorOf([&] { ReadDataset(path); });
+  EXPECT_NE(e.find("6 of the 7 object_* datasets"), std::string::npos) << e;
+  EXPECT_NE(e.find(path.string()), std::string::npos) << e;
+  fs::remove(path);
+}
+
+TEST(DatasetFile, H5pyReadsTheObjects) {
+  if (!HavePythonH5py()) GTEST_SKIP() << "/usr/bin/python3 with h5py not available";
+  Dataset d = MakeDataset(10, 3, 4, 15);
+  AddObjects(d);
+  fs::path path = TempDir() / "py_objects.h5";
+  WriteDataset(path, d);
+  EXPECT_EQ(RunPython("f = h5py.File('" + path.string() + "', 'r'); "
+                      "assert f['object_center_mm'].shape == (6, 3); "
+                      "assert f['object_size_mm'][0] == 80; "
+                      "assert list(f.attrs['object_shape_names']) in (['sphere', 'cylinder'], [b'sphere', b'cylinder'])"),
+            0);
   fs::remove(path);
 }
 

@@ -4,6 +4,7 @@
 
 #include <set>
 
+#include "dataset/dataset_presets.h"
 #include "grasp/grasp_class.h"
 #include "util/error.h"
 
@@ -156,6 +157,74 @@ TEST(Generator, OptionsJsonNamesWhatChangesTheData) {
   b.action.sensor_noise_deg = 2;
   EXPECT_NE(a.ToJson(), b.ToJson());
   EXPECT_NE(a.ToJson().find("\"seed\":5"), std::string::npos) << a.ToJson();
+}
+
+TEST(Generator, StoresEachActionsObject) {
+  GenerateOptions o = Small(1);
+  const Dataset d = GenerateDataset(o);
+  ASSERT_EQ(d.objects.size(), 4u);  // 2 classes x 2 actions
+  EXPECT_EQ(d.object_shape_names, (std::vector<std::string>{"sphere", "cylinder"}));
+  for (int c = 0; c < 2; ++c)
+    for (int a = 0; a < 2; ++a) {
+      const ActionObject* obj = d.FindObject(c, a);
+      ASSERT_NE(obj, nullptr);
+      EXPECT_EQ(d.object_shape_names[obj->shape], c == 0 ? "cylinder" : "sphere");
+      const double norm = std::hypot(obj->axis[0], obj->axis[1], obj->axis[2]);
+      EXPECT_NEAR(norm, 1, 1e-5);
+    }
+  // Varied: sizes drawn per action from the class range.
+  EXPECT_NE(d.FindObject(0, 0)->size_mm, d.FindObject(0, 1)->size_mm);
+  EXPECT_GE(d.FindObject(1, 0)->size_mm, 55);
+  EXPECT_LE(d.FindObject(1, 0)->size_mm, 80);
+}
+
+TEST(Generator, PaperPresetGraspsOnePenCupAndOneTennisBall) {
+  GenerateOptions o = DatasetPreset("paper");
+  EXPECT_EQ(o.action.protocol, GraspProtocol::kPaper);
+  EXPECT_EQ(o.classes, (std::vector<std::string>{"PG", "WH"}));
+  EXPECT_EQ(o.actions, 20);
+  EXPECT_EQ(o.azimuths_deg.size(), 9u);
+  const GenerateOptions small = Small(1);
+  o.azimuths_deg = small.azimuths_deg;
+  o.actions = 3;
+  o.action.frames = small.action.frames;
+  o.render = small.render;
+  o.threads = 2;
+  const Dataset d = GenerateDataset(o);
+  ASSERT_EQ(d.objects.size(), 6u);
+  std::set<std::array<float, 3>> centres;
+  for (const ActionObject& obj : d.objects) {
+    EXPECT_EQ(obj.size_mm, obj.grasp_class == 0 ? 80.f : 67.f);
+    EXPECT_EQ(obj.length_mm, obj.grasp_class == 0 ? 100.f : 0.f);
+    centres.insert(obj.center_mm);
+  }
+  EXPECT_EQ(centres.size(), 6u);  // the placement scatters per action
+  EXPECT_NE(d.generator_options_json.find("\"dataset\":\"paper\""), std::string::npos);
+  EXPECT_NE(d.generator_options_json.find("\"placement_mm\":5"), std::string::npos) << d.generator_options_json;
+  // Same bytes whatever the thread count.
+  o.threads = 1;
+  const Dataset e = GenerateDataset(o);
+  EXPECT_EQ(d.images, e.images);
+  EXPECT_EQ(d.joints, e.joints);
+  EXPECT_EQ(d.objects, e.objects);
+}
+
+TEST(Generator, PresetsAreNamedAndVariedIsTheDefault) {
+  EXPECT_EQ(DatasetPresetNames(), (std::vector<std::string>{"paper", "varied"}));
+  EXPECT_EQ(DatasetPreset("varied").ToJson(), GenerateOptions{}.ToJson());
+  EXPECT_NE(DatasetPreset("paper").ToJson(), GenerateOptions{}.ToJson());
+  try {
+    DatasetPreset("papr");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("paper, varied"), std::string::npos) << e.what();
+  }
+  // The paper protocol holds PG and WH only.
+  GenerateOptions o = DatasetPreset("paper");
+  o.classes = {"PG", "LP"};
+  std::string why;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("'LP' for the paper data set"), std::string::npos) << why;
 }
 
 }  // namespace
