@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "cli/cli.h"
+#include "dataset/dataset_presets.h"
 #include "dataset/generator.h"
 #include "grasp/grasp_class.h"
 #include "util/atomic_file.h"
@@ -13,6 +14,7 @@ namespace grasptune {
 namespace {
 
 struct GenerateArgs {
+  std::string dataset = "paper";
   std::string classes = "PG,WH";
   std::string views = "-80:20:80";
   std::string elevations = "0";
@@ -22,17 +24,35 @@ struct GenerateArgs {
 };
 
 std::string ClassHelp() {
-  std::string out = "Grasp classes, comma separated. Known:";
+  std::string out = "Grasp classes, comma separated. --dataset varied knows:";
   for (const auto& c : GraspClasses()) out += "\n  " + c.name + ": " + c.description;
+  out += "\n--dataset paper knows:";
+  for (const auto& c : GraspClasses(GraspProtocol::kPaper)) out += "\n  " + c.name + ": " + c.description;
   return out;
 }
 
-void RunGenerate(const GenerateArgs& args, GenerateOptions options) {
+// The preset named by --dataset, with every option given on the command line
+// taking the place of the preset's value.
+GenerateOptions Resolve(const CLI::App& cmd, const GenerateArgs& args, const GenerateOptions& given) {
+  GenerateOptions o = DatasetPreset(args.dataset);
+  auto has = [&](const char* name) { return cmd.count(name) > 0; };
+  if (has("--classes")) o.classes = SplitList(args.classes);
+  if (has("--views")) o.azimuths_deg = ParseRange(args.views, "--views");
+  if (has("--elevations")) o.elevations_deg = ParseRange(args.elevations, "--elevations");
+  if (has("--size")) std::tie(o.render.width, o.render.height) = ParseSize(args.size, "--size");
+  if (has("--actions")) o.actions = given.actions;
+  if (has("--frames")) o.action.frames = given.action.frames;
+  if (has("--seed")) o.seed = given.seed;
+  if (has("--hand")) o.hand_path = given.hand_path;
+  if (has("--threads")) o.threads = given.threads;
+  if (has("--noise-deg")) o.action.sensor_noise_deg = given.action.sensor_noise_deg;
+  if (has("--supersample")) o.render.supersample = given.render.supersample;
+  if (has("--render-object")) o.render_object = given.render_object;
+  return o;
+}
+
+void RunGenerate(const GenerateArgs& args, const GenerateOptions& options) {
   // Everything is checked before the (long) generation starts.
-  options.classes = SplitList(args.classes);
-  options.azimuths_deg = ParseRange(args.views, "--views");
-  options.elevations_deg = ParseRange(args.elevations, "--elevations");
-  std::tie(options.render.width, options.render.height) = ParseSize(args.size, "--size");
   std::string why;
   if (!options.IsValid(&why)) Fail("generate: {}", why);
   CheckWritable(args.output, "output file");
@@ -66,9 +86,17 @@ void AddGenerateCommand(CLI::App& app) {
       "generate",
       "Generate the synthetic data set: for each grasp class, --actions reach-to-grasp actions\n"
       "of --frames frames, each rendered from every (azimuth, elevation) view, written as HDF5.\n"
-      "Frame order: class, action, view (azimuth, then elevation), frame.");
+      "Frame order: class, action, view (azimuth, then elevation), frame. --dataset picks the\n"
+      "protocol; every other option given overrides that data set's value (the defaults shown\n"
+      "are both data sets' own).");
   // A later repetition of an option overrides an earlier one (handy in scripts).
   cmd->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  cmd->add_option("--dataset", args->dataset,
+                  "Data set, paper or varied: paper (the paper's protocol: one 80 mm pen cup pinched (PG) and one 67 mm "
+                  "tennis ball wrapped (WH), each grasped --actions times with one person's "
+                  "trial-to-trial scatter) or varied (object size and placement drawn per action: "
+                  "the harder benchmark)")
+      ->capture_default_str();
   cmd->add_option("--classes", args->classes, ClassHelp())->capture_default_str();
   cmd->add_option("--views", args->views,
                   "View azimuths in degrees: start:step:stop (inclusive) or a comma list; 0 faces "
@@ -96,7 +124,7 @@ void AddGenerateCommand(CLI::App& app) {
                 "Render the grasped object too (off: the hand alone, as in the paper)");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");
   cmd->add_option("-o,--output", args->output, "Output HDF5 file")->required();
-  cmd->callback([args, options] { RunGenerate(*args, *options); });
+  cmd->callback([cmd, args, options] { RunGenerate(*args, Resolve(*cmd, *args, *options)); });
 }
 
 }  // namespace grasptune

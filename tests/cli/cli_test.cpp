@@ -58,6 +58,26 @@ TEST(GenerateCommand, WritesTheRequestedSet) {
   EXPECT_EQ(nlohmann::json::parse(d.generator_options_json)["frames"], 8);
 }
 
+TEST(GenerateCommand, DatasetPicksTheProtocolAndOptionsOverrideIt) {
+  // Default: the paper protocol, one pen cup and one tennis ball.
+  const Dataset paper = ReadDataset(SharedSet());
+  EXPECT_EQ(nlohmann::json::parse(paper.generator_options_json)["dataset"], "paper");
+  ASSERT_EQ(paper.objects.size(), 4u);
+  for (const ActionObject& o : paper.objects) EXPECT_EQ(o.size_mm, o.grasp_class == 0 ? 80.f : 67.f);
+  const fs::path varied = Dir() / "varied.h5";
+  ASSERT_EQ(RunArgs(Generate(varied, {"--dataset", "varied", "--noise-deg", "2"})), 0);
+  const Dataset v = ReadDataset(varied);
+  const auto j = nlohmann::json::parse(v.generator_options_json);
+  EXPECT_EQ(j["dataset"], "varied");
+  EXPECT_EQ(j["sensor_noise_deg"], 2);
+  EXPECT_EQ(j["actions"], 2);
+  EXPECT_NE(v.FindObject(0, 0)->size_mm, v.FindObject(0, 1)->size_mm);
+  fs::remove(varied);
+  EXPECT_EQ(RunArgs(Generate(Dir() / "bad.h5", {"--dataset", "nope"})), 1);
+  EXPECT_EQ(RunArgs(Generate(Dir() / "bad.h5", {"--classes", "LP"})), 1);  // paper holds PG and WH
+  EXPECT_FALSE(fs::exists(Dir() / "bad.h5"));
+}
+
 TEST(GenerateCommand, ThreadCountDoesNotChangeTheFile) {
   fs::path a = Dir() / "t1.h5", b = Dir() / "t2.h5";
   ASSERT_EQ(RunArgs(Generate(a, {"--threads", "1"})), 0);
