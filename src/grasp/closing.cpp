@@ -95,19 +95,18 @@ JointAngles CloseOnObject(const HandModel& hand, const GraspClass& grasp, const 
       while (s < 1 && search.Clearance(Along(from, from, out, idx, s)) < 0) s += 1.0 / 16;
       from = Along(from, from, out, idx, std::min(s, 1.0));
     }
-    if (grasp.proximal_first) {
+    if (grasp.proximal_first && d != Digit::kThumb) {
       // Joint by joint from the base: each stage moves its joints towards
       // the target until the digit touches, then the next joint takes over,
       // so the proximal phalanx rests on the object and the distal ones
       // curl round it.
-      const std::vector<std::vector<int>> stages =
-          d == Digit::kThumb ? std::vector<std::vector<int>>{{kThumbCmcFlex, kThumbCmcAbd}, {kThumbMcp}, {kThumbIp}}
-                             : std::vector<std::vector<int>>{{idx[0], idx[2]}, {idx[1]}};
-      a = from;
-      for (const std::vector<int>& stage : stages) {
-        const JointAngles start = a;
-        a = Along(start, start, target, stage, search.FirstTouch(start, start, target, stage, touched));
-      }
+      // First MCP and abduction with the PIP at half their rate, then the
+      // PIP alone.
+      JointAngles first = target;
+      first[idx[1]] = from[idx[1]] + 0.5 * (target[idx[1]] - from[idx[1]]);
+      a = Along(from, from, first, idx, search.FirstTouch(from, from, first, idx, touched));
+      const JointAngles start = a;
+      a = Along(start, start, target, {idx[1]}, search.FirstTouch(start, start, target, {idx[1]}, touched));
       continue;
     }
     a = Along(from, from, target, idx, search.FirstTouch(from, from, target, idx, touched));

@@ -89,7 +89,7 @@ std::vector<GraspClass> BuildTable() {
 // The paper's protocol (one object per class, the same grasp repeated):
 // PG pinches the wall of one pen cup between the thumb pad and the index and
 // middle pads, palm clear; WH holds one tennis ball against the palm, the
-// digits wrapped round it joint by joint from the base. Postures and the
+// fingers wrapped round it from the base (GraspClass::proximal_first). Postures and the
 // object offsets were found by a search on the default hand (see README,
 // "The data engine"); tests/grasp check the contacts they give.
 std::vector<GraspClass> BuildPaperTable() {
@@ -127,9 +127,8 @@ std::vector<GraspClass> BuildPaperTable() {
   wh.open = Posture({-15, 10, 0, 0, 0, 0, 8, 0, 0, 0, 0, 0, 5, 0, 0, 12});
   wh.closed = Posture({45, 45, 50, 80, 90, 110, 3, 90, 110, 0, 90, 110, 3, 90, 110, 8});
   wh.proximal_first = true;
-  // Centre 12 mm short of the knuckle line (27.4 mm distal of the palm
-  // centre), as the varied WH (5-20 mm): the proximal phalanges then reach
-  // the ball before the fingertips do.
+  // Centre at the knuckle line (27.4 mm distal of the palm centre): the
+  // proximal phalanges then reach the ball before the fingertips do.
   wh.object_offset_mm[1] = 27;
   t.push_back(wh);
   return t;

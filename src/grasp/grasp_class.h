@@ -42,10 +42,11 @@ struct GraspClass {
   // Power grasps: after the first touch the distal joints (PIP, thumb IP)
   // keep flexing until they touch too, so the digit wraps the object.
   bool wrap = false;
-  // Proximal-first wrap (paper WH): each digit closes joint by joint from
-  // the base, every joint until its digit touches the object, so the
-  // proximal phalanx lies on the object before the distal joints curl round
-  // it (fingers: MCP and abduction, then PIP; thumb: CMC, then MCP, then IP).
+  // Proximal-first wrap of the fingers (paper WH): each finger closes MCP
+  // and abduction first, its PIP moving at half their rate, until it
+  // touches; then the PIP alone until the finger touches again, so the
+  // proximal and middle phalanges lie on the object. The thumb closes along
+  // its straight path.
   bool proximal_first = false;
   // Paper protocol: where the one object sits, as the offset of its centre
   // from the rest palm centre along (palm normal, finger axis, across the
