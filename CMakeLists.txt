@@ -96,6 +96,22 @@ grasptune_module(cli DEPS gt_experiments CLI11::CLI11)
 add_executable(grasptune src/main.cpp)
 target_link_libraries(grasptune PRIVATE gt_cli grasptune_warnings)
 
+# End to end: `grasptune reproduce` on a tiny set (6 actions, views 0 and 20,
+# 8 frames, split 2/1/3, quick grid, 2 repeats, both data sets, every method),
+# then tests/experiments/check_results.py on what it wrote.
+set(GT_REPRODUCE_DIR ${CMAKE_BINARY_DIR}/test-reproduce)
+add_test(NAME reproduce_small_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${GT_REPRODUCE_DIR})
+set_tests_properties(reproduce_small_clean PROPERTIES FIXTURES_SETUP reproduce_clean)
+add_test(NAME reproduce_small
+         COMMAND grasptune reproduce --out ${GT_REPRODUCE_DIR}/out --cache ${GT_REPRODUCE_DIR}/cache
+                 --actions 6 --frames 8 --views 0,20 --split 2/1/3 --components 8 --quick --repeats 2 --quiet
+                 --hand ${CMAKE_SOURCE_DIR}/data/hand/right.glb)
+set_tests_properties(reproduce_small PROPERTIES FIXTURES_REQUIRED reproduce_clean FIXTURES_SETUP reproduce_results
+                     TIMEOUT 300)
+add_test(NAME check_results
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/experiments/check_results.py ${GT_REPRODUCE_DIR}/out)
+set_tests_properties(check_results PROPERTIES FIXTURES_REQUIRED reproduce_results TIMEOUT 300)
+
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*_bench.cpp)
 if(bench_srcs)
   add_executable(grasptune_bench ${bench_srcs})

@@ -1,17 +1,26 @@
-// grasptune reproduce: the paper's data set (cached), its three experiments
-// with the full model-selection grid, our tables beside the paper's, and the
-// result files of the issue (results.json, predictions.csv, report.md).
+// grasptune reproduce: both named data sets (cached), the paper's three
+// experiments on each, repeated over independent action splits, with the
+// action-tuned bank (presets best and paper) and the baselines on the same
+// splits, features and test frames; tables of mean +- sd beside the paper's;
+// results.json, one predictions CSV per run and report.md.
 #include <omp.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cli/cli.h"
 #include "cli/reproduce_report.h"
+#include "dataset/dataset_presets.h"
 #include "dataset/generator.h"
-#include "experiments/experiment.h"
+#include "experiments/baseline.h"
+#include "experiments/paper_results.h"
+#include "experiments/presets.h"
+#include "experiments/protocol.h"
 #include "experiments/results_files.h"
 #include "util/archive.h"
 #include "util/atomic_file.h"
@@ -24,28 +33,38 @@ namespace {
 
 struct ReproduceArgs {
   std::string out = "out", cache = "cache", hand;
+  std::string datasets, methods, presets = "best,paper", views, split = "5/5/10";
   uint64_t seed = 1;
-  int threads = 0;
+  int threads = 0, repeats = 5, actions = 0, frames = 0, components = 30;
   bool quick = false, quiet = false;
 };
 
-// The paper's data set from the cache, keyed by a hash of its options, or
-// generated (about 10 s) and cached.
-Dataset PaperDataset(const ReproduceArgs& a, std::string* note) {
-  GenerateOptions g;  // defaults: PG, WH x 9 views x 20 actions x 60 frames
+// A named data set from the cache, keyed by a hash of its options, or
+// generated and cached.
+ReproduceDataset LoadDataset(const std::string& name, const ReproduceArgs& a) {
+  GenerateOptions g = DatasetPreset(name);
   g.seed = a.seed;
   g.threads = a.threads;
   if (!a.hand.empty()) g.hand_path = a.hand;
+  if (!a.views.empty()) g.azimuths_deg = ParseRange(a.views, "--views");
+  if (a.actions > 0) g.actions = a.actions;
+  if (a.frames > 0) g.action.frames = a.frames;
   std::string why;
-  if (!g.IsValid(&why)) Fail("reproduce: {}", why);
+  if (!g.IsValid(&why)) Fail("reproduce: data set '{}': {}", name, why);
   GenerateOptions keyed = g;
   keyed.threads = 0;  // the thread count does not change the data
   const std::string json = keyed.ToJson();
-  const auto path = std::filesystem::path(a.cache) / fmt::format("paper-{:016x}.h5", Fnv1a64(json.data(), json.size()));
+  ReproduceDataset d;
+  d.name = name;
+  d.options = nlohmann::json::parse(json);
+  d.views = g.azimuths_deg;
+  d.classes = g.classes;
+  const auto path = std::filesystem::path(a.cache) / fmt::format("{}-{:016x}.h5", name, Fnv1a64(json.data(), json.size()));
+  d.file = path.string();
   if (std::filesystem::exists(path)) {
     try {
-      Dataset d = ReadDataset(path);
-      *note = fmt::format("Data set: {} frames from the cache {}.", d.size(), path.string());
+      d.data = ReadDataset(path);
+      d.note = fmt::format("{} frames from the cache {}", d.data.size(), path.string());
       return d;
     } catch (const Error& e) {
       std::fprintf(stderr, "reproduce: cached data set unusable (%s); generating it again\n", e.what());
@@ -53,79 +72,174 @@ Dataset PaperDataset(const ReproduceArgs& a, std::string* note) {
   }
   std::filesystem::create_directories(a.cache);
   const long total = long(g.classes.size() * g.azimuths_deg.size() * g.elevations_deg.size()) * g.actions * g.action.frames;
-  ProgressBar bar("generate", total, !a.quiet);
+  ProgressBar bar("generate " + name, total, !a.quiet);
   long shown = 0;
   GenerateSummary summary;
-  Dataset d = GenerateDataset(g, &summary, [&](long done, long) {
+  d.data = GenerateDataset(g, &summary, [&](long done, long) {
     bar.Tick(done - shown);
     shown = done;
   });
   bar.Finish();
-  WriteDataset(path, d);
-  std::printf("reproduce: %s; cached as %s\n", summary.BriefReport().c_str(), path.string().c_str());
-  *note = fmt::format("Data set: {} frames generated in {:.1f} s (cached as {}).", d.size(), summary.seconds,
-                      path.string());
+  WriteDataset(path, d.data);
+  d.note = fmt::format("{} frames generated in {:.1f} s (cached as {})", d.data.size(), summary.seconds, path.string());
   return d;
+}
+
+std::vector<MethodSpec> ParseMethods(const ReproduceArgs& a) {
+  std::vector<std::string> presets = SplitList(a.presets);
+  if (presets.empty()) Fail("--preset: no preset given (known: {})", fmt::join(BankPresetNames(), ", "));
+  for (const auto& p : presets) BankPreset(p);  // throws on an unknown name
+  const std::vector<std::string> names = a.methods.empty() ? MethodNames() : SplitList(a.methods);
+  std::vector<MethodSpec> out;
+  for (const auto& n : names) {
+    if (n == "action-tuned") {
+      for (const auto& p : presets) out.push_back({n, p});
+    } else {
+      MakeBaseline(n);  // throws on an unknown name
+      out.push_back({n, "best"});
+    }
+  }
+  return out;
+}
+
+nlohmann::json OrNull(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json RowJson(const GroupMetrics& g) {
+  return {{"class", g.grasp_class},     {"view", g.view},           {"frames", g.frames},
+          {"rms", Finite(g.rms)},       {"enorm_mean", g.enorm_mean}, {"enorm_std", g.enorm_std},
+          {"esel_pct", OrNull(g.esel_pct)}};
 }
 
 void RunReproduce(const ReproduceArgs& a) {
   Stopwatch clock;
+  ProtocolOptions options;
+  options.repeats = a.repeats;
+  options.seed = a.seed;
+  options.split = ParseSplit(a.split, "--split");
+  options.quick = a.quick;
+  options.components = a.components;
+  options.threads = a.threads;
+  options.methods = ParseMethods(a);
+  std::string why;
+  if (!options.IsValid(&why)) Fail("reproduce: {}", why);
+  const std::vector<std::string> names = a.datasets.empty() ? DatasetPresetNames() : SplitList(a.datasets);
+  if (names.empty()) Fail("--datasets: no data set given (known: {})", fmt::join(DatasetPresetNames(), ", "));
+  for (const auto& n : names) DatasetPreset(n);  // throws on an unknown name
   std::filesystem::create_directories(a.out);
   CheckWritable(std::filesystem::path(a.out) / "results.json", "output folder");
-  std::string note;
-  const Dataset data = PaperDataset(a, &note);
-  std::printf("reproduce: %s\n", note.c_str());
 
-  ExperimentOptions options;
-  options.seed = a.seed;
-  options.train.threads = a.threads;
-  options.estimate.threads = a.threads;
-  if (a.quick) {
-    options.train.UseQuickGrid();
-    options.train.mdn.optimizer_options.max_iterations = 100;
-    options.train.mlp.optimizer_options.max_iterations = 150;
+  std::vector<ReproduceDataset> datasets;
+  for (const auto& n : names) {
+    datasets.push_back(LoadDataset(n, a));
+    std::printf("reproduce: data set %s: %s\n", n.c_str(), datasets.back().note.c_str());
   }
-  std::vector<ExperimentResult> results;
-  for (const auto& spec : PaperExperiments()) {
-    const long jobs = long(spec.classes.size() * spec.module_views.size()) *
-                      long(options.train.mdn_hidden.size() * options.train.mdn_kernels.size() +
-                           options.train.mlp_hidden.size());
-    ProgressBar bar(spec.name, jobs, !a.quiet);
-    long shown = 0;
-    results.push_back(RunExperiment(data, "paper data set", spec, options, nullptr, [&](long done, long) {
-      bar.Tick(done - shown);
-      shown = done;
-    }));
-    bar.Finish();
-    const ExperimentResult& r = results.back();
-    std::printf("\n%s", FormatComparisonTable(spec.name, r.eval.groups).c_str());
-    std::printf("%s: %s; %zu test frames\n", spec.name.c_str(), r.build.BriefReport().c_str(),
-                r.eval.predictions.size());
-    std::fflush(stdout);
+  long total_steps = 0, step = 0;
+  for (const auto& d : datasets) total_steps += long(ExperimentsForViews(d.views, d.classes).size()) * a.repeats;
+
+  std::vector<ReproduceEntry> entries;
+  for (const auto& d : datasets) {
+    for (const auto& spec : ExperimentsForViews(d.views, d.classes)) {
+      std::vector<size_t> first(options.methods.size());
+      for (size_t m = 0; m < options.methods.size(); ++m) {
+        first[m] = entries.size();
+        entries.push_back({spec, d.name, options.methods[m], {}});
+      }
+      for (int r = 0; r < a.repeats; ++r) {
+        ++step;
+        Stopwatch rc;
+        const std::string tag = fmt::format("[{}/{}] {} {} repeat {}/{}", step, total_steps, d.name, spec.name, r + 1,
+                                            a.repeats);
+        std::vector<MethodRun> runs = RunRepeat(d.data, d.name + " data set", spec, options, r, [&](const std::string& s) {
+          if (!a.quiet) {
+            std::fprintf(stderr, "reproduce: %s: %s\n", tag.c_str(), s.c_str());
+            std::fflush(stderr);
+          }
+        });
+        for (size_t m = 0; m < runs.size(); ++m) {
+          ReproduceEntry& e = entries[first[m]];
+          const std::string rel = fmt::format("{}/{}/{}/repeat-{}.csv", d.name, spec.name, e.method.Slug(), r);
+          std::filesystem::create_directories((std::filesystem::path(a.out) / rel).parent_path());
+          WritePredictionsCsv(std::filesystem::path(a.out) / rel, runs[m].predictions);
+          ReproduceRun rr;
+          rr.run = std::move(runs[m]);
+          rr.predictions_file = rel;
+          // Keep one repeat's frames of the bank for the report's sample sheet; drop the rest.
+          if (!(r == 0 && e.method == MethodSpec{"action-tuned", "best"})) {
+            rr.run.predictions.clear();
+            rr.run.predictions.shrink_to_fit();
+          }
+          e.runs.push_back(std::move(rr));
+        }
+        std::printf("reproduce: %s done in %.1f s (%.1f s so far)\n", tag.c_str(), rc.Seconds(), clock.Seconds());
+        std::fflush(stdout);
+      }
+    }
   }
   const double seconds = clock.Seconds();
 
-  ReportContext ctx{a.out, &data, a.hand, seconds, a.seed, a.quick, note};
-  std::vector<std::string> written = WriteReport(ctx, results);
-  nlohmann::json experiments = nlohmann::json::array();
-  for (const auto& r : results) {
-    nlohmann::json rows = nlohmann::json::array();
-    for (const auto& g : r.eval.groups) rows.push_back(GroupToJson(r.spec.name, g));
-    experiments.push_back({{"name", r.spec.name},
-                           {"predictions", r.spec.name + "/predictions.csv"},
-                           {"module_views", r.spec.module_views},
-                           {"test_views", r.spec.test_views},
-                           {"rows", rows},
-                           {"confusion", ConfusionToJson(r.eval.confusion)},
-                           {"modules", r.module_reports},
-                           {"train_seconds", r.build.seconds},
-                           {"seconds", r.seconds}});
+  for (const auto& d : datasets)
+    for (const auto& spec : ExperimentsForViews(d.views, d.classes))
+      std::printf("\n%s", FormatSummaryTable(entries, d.name, spec.name).c_str());
+
+  ReportContext ctx{a.out, a.hand, seconds, a.seed, a.quick, a.repeats};
+  std::vector<std::string> written = WriteReport(ctx, datasets, entries);
+
+  nlohmann::json jd = nlohmann::json::array();
+  for (const auto& d : datasets) jd.push_back({{"name", d.name}, {"file", d.file}, {"options", d.options}});
+  nlohmann::json je = nlohmann::json::array();
+  for (const auto& e : entries) {
+    nlohmann::json runs = nlohmann::json::array();
+    std::vector<const MethodRun*> ptrs;
+    for (const auto& rr : e.runs) {
+      nlohmann::json rows = nlohmann::json::array();
+      for (const auto& g : rr.run.groups) rows.push_back(RowJson(g));
+      nlohmann::json j = {{"repeat", rr.run.repeat},          {"seed", rr.run.seed},
+                          {"split", rr.run.split.ToJson()},    {"predictions", rr.predictions_file},
+                          {"rows", rows},                      {"selects", rr.run.selects},
+                          {"notes", rr.run.notes},             {"seconds", rr.run.seconds}};
+      if (rr.run.selects) j["confusion"] = ConfusionToJson(rr.run.confusion);
+      runs.push_back(j);
+      ptrs.push_back(&rr.run);
+    }
+    nlohmann::json summary = nlohmann::json::array();
+    for (const auto& s : Summarize(ptrs)) {
+      const PaperRow* p = FindPaperRow(e.spec.name, s.grasp_class, s.view);
+      summary.push_back({{"class", s.grasp_class},
+                         {"view", s.view},
+                         {"repeats", s.repeats},
+                         {"rms_mean", Finite(s.rms_mean)},
+                         {"rms_sd", Finite(s.rms_sd)},
+                         {"enorm_mean", s.enorm_mean},
+                         {"enorm_sd", s.enorm_sd},
+                         {"enorm_std_mean", s.enorm_std_mean},
+                         {"esel_pct_mean", OrNull(s.esel_mean)},
+                         {"esel_pct_sd", OrNull(s.esel_sd)},
+                         {"paper", p ? nlohmann::json{{"rms", p->rms},
+                                                      {"enorm_mean", p->enorm_mean},
+                                                      {"enorm_std", p->enorm_std},
+                                                      {"esel_pct", OrNull(p->esel_pct)}}
+                                     : nlohmann::json(nullptr)}});
+    }
+    je.push_back({{"name", e.spec.name},
+                  {"dataset", e.dataset},
+                  {"method", e.method.method},
+                  {"preset", e.method.preset},
+                  {"module_views", e.spec.module_views},
+                  {"test_views", e.spec.test_views},
+                  {"runs", runs},
+                  {"summary", summary}});
   }
-  nlohmann::json j = {{"version", kVersion}, {"seed", a.seed},     {"seconds", seconds},
-                      {"quick", a.quick},    {"dataset", note},     {"experiments", experiments}};
-  WriteFileAtomic(std::filesystem::path(a.out) / "results.json", j.dump(2) + "\n");
+  nlohmann::json departures = nlohmann::json::array();
+  for (const auto& d : PaperDepartures())
+    departures.push_back({{"name", d.name}, {"best", d.ours}, {"paper", d.paper}});
+  nlohmann::json j = {{"version", kVersion},   {"seed", a.seed},         {"seconds", seconds},
+                      {"repeats", a.repeats},  {"quick", a.quick},       {"split", options.split.ToString()},
+                      {"datasets", jd},        {"experiments", je},      {"paper_departures", departures}};
+  WriteFileAtomic(std::filesystem::path(a.out) / "results.json", j.dump(1) + "\n");
   written.push_back("results.json");
-  std::printf("\nreproduce: wrote %s into %s\n", fmt::format("{}", fmt::join(written, ", ")).c_str(), a.out.c_str());
+  std::printf("\nreproduce: wrote %s and %zu predictions files into %s\n", fmt::format("{}", fmt::join(written, ", ")).c_str(),
+              entries.size() * size_t(a.repeats), a.out.c_str());
   std::printf("reproduce: total %.1f s (%.1f min) with %d threads\n", clock.Seconds(), clock.Seconds() / 60,
               a.threads > 0 ? a.threads : omp_get_max_threads());
 }
@@ -135,16 +249,29 @@ void RunReproduce(const ReproduceArgs& a) {
 void AddReproduceCommand(CLI::App& app) {
   auto a = std::make_shared<ReproduceArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "reproduce", "Reproduce the paper: generate its data set (PG, WH x 9 views x 20 actions x 60 frames; cached),\n"
-                   "run DA-TEST, DV-TEST-1 and DV-TEST-2 with the full model-selection grid, print Tables 3, 5, 6\n"
-                   "beside the paper's and write results.json, predictions.csv and report.md into --out.");
+      "reproduce", "Reproduce the paper: generate the named data sets (paper, varied; cached), run DA-TEST,\n"
+                   "DV-TEST-1 and DV-TEST-2 on each, --repeats times with independent action splits, with the\n"
+                   "action-tuned bank (presets best and paper) and the baselines on the same splits and features;\n"
+                   "print mean +- sd beside the paper's Tables 3, 5, 6; write results.json, one predictions CSV\n"
+                   "per run and report.md into --out.");
   cmd->add_option("--out", a->out, "Output folder")->capture_default_str();
-  cmd->add_option("--cache", a->cache, "Folder for the generated data set")->capture_default_str();
+  cmd->add_option("--cache", a->cache, "Folder for the generated data sets")->capture_default_str();
   cmd->add_option("--seed", a->seed, "Seed of the data, the splits and the training")->capture_default_str();
+  cmd->add_option("--repeats", a->repeats, "Independent action splits (and training seeds) per experiment")
+      ->capture_default_str();
+  cmd->add_option("--datasets", a->datasets, "Comma list of named data sets (default: all: paper, varied)");
+  cmd->add_option("--methods", a->methods,
+                  "Comma list of methods (default: all: action-tuned, soft, oracle, global-mdn, ridge, knn, mean-pose)");
+  cmd->add_option("--preset", a->presets, "Comma list of presets of action-tuned (best, paper)")->capture_default_str();
+  cmd->add_option("--split", a->split, "Actions per class for training/validation/test")->capture_default_str();
+  cmd->add_option("--views", a->views, "Data set view azimuths instead of the preset's (start:step:stop or a list)");
+  cmd->add_option("--actions", a->actions, "Actions per class instead of the preset's (small runs, tests)");
+  cmd->add_option("--frames", a->frames, "Frames per action instead of the preset's (small runs, tests)");
+  cmd->add_option("--components", a->components, "PCA features D (the paper's 30)")->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--hand", a->hand, "Hand model (glTF; default data/hand/right.glb)");
   cmd->add_flag("--quick", a->quick, "One grid point per network and short training (a smoke test, not the paper)");
-  cmd->add_flag("-q,--quiet", a->quiet, "No progress bars");
+  cmd->add_flag("-q,--quiet", a->quiet, "No progress lines");
   cmd->callback([a] { RunReproduce(*a); });
 }
 

@@ -1,11 +1,14 @@
 #include "cli/reproduce_report.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cli/contact_sheet.h"
 #include "cli/report_pictures.h"
 #include "experiments/paper_results.h"
-#include "experiments/results_files.h"
+#include "experiments/presets.h"
 #include "util/atomic_file.h"
 #include "util/image.h"
 #include "util/version.h"
@@ -13,16 +16,110 @@
 namespace grasptune {
 namespace {
 
-std::string GroupLabel(const ExperimentResult& r, const GroupMetrics& g) {
-  return r.spec.classes.size() > 1 ? fmt::format("{} {:g}", g.grasp_class, g.view) : fmt::format("{:g}", g.view);
+enum class Metric { kRms, kEsel, kEnorm };
+
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+
+std::string RowLabel(const ExperimentSpec& spec, const std::string& cls, double view) {
+  return spec.classes.size() > 1 ? fmt::format("{} {:g}", cls, view) : fmt::format("{:g}", view);
+}
+
+Table MakeTable(const std::vector<ReproduceEntry>& entries, const std::string& dataset, const std::string& experiment,
+                Metric metric) {
+  Table t;
+  std::vector<std::pair<std::string, double>> keys;
+  const ExperimentSpec* spec = nullptr;
+  for (const auto& e : entries) {
+    if (e.dataset != dataset || e.spec.name != experiment || e.runs.empty()) continue;
+    std::vector<const MethodRun*> runs;
+    for (const auto& r : e.runs) runs.push_back(&r.run);
+    const std::vector<SummaryRow> summary = Summarize(runs);
+    if (!spec) {
+      spec = &e.spec;
+      t.header.push_back("method");
+      for (const auto& s : summary) {
+        keys.emplace_back(s.grasp_class, s.view);
+        t.header.push_back(RowLabel(e.spec, s.grasp_class, s.view));
+      }
+    }
+    if (metric == Metric::kEsel && !runs.front()->selects) continue;
+    std::vector<std::string> row{e.method.Label()};
+    for (const auto& s : summary) {
+      switch (metric) {
+        case Metric::kRms: row.push_back(fmt::format("{:.3f} ± {:.3f}", s.rms_mean, s.rms_sd)); break;
+        case Metric::kEnorm: row.push_back(fmt::format("{:.1f} ± {:.1f}", s.enorm_mean, s.enorm_sd)); break;
+        case Metric::kEsel:
+          row.push_back(s.esel_mean ? fmt::format("{:.1f}% ± {:.1f}", *s.esel_mean, *s.esel_sd) : "-");
+          break;
+      }
+    }
+    t.rows.push_back(row);
+  }
+  if (!spec) return t;
+  std::vector<std::string> paper{"paper"};
+  bool any = false;
+  for (const auto& [cls, view] : keys) {
+    const PaperRow* p = FindPaperRow(experiment, cls, view);
+    std::string cell = "-";
+    if (p) {
+      if (metric == Metric::kRms) cell = fmt::format("{:g}", p->rms);
+      if (metric == Metric::kEnorm) cell = fmt::format("{:g} ± {:g} (per frame)", p->enorm_mean, p->enorm_std);
+      if (metric == Metric::kEsel && p->esel_pct) cell = fmt::format("{:g}%", *p->esel_pct);
+    }
+    any = any || cell != "-";
+    paper.push_back(cell);
+  }
+  if (any) t.rows.push_back(paper);
+  return t;
+}
+
+// Display width: the UTF-8 "±" counts as one column.
+size_t Width(const std::string& s) {
+  size_t w = 0;
+  for (unsigned char c : s) w += (c & 0xC0) != 0x80;
+  return w;
+}
+
+std::string PlainTable(const Table& t) {
+  if (t.header.empty()) return "";
+  std::vector<size_t> w(t.header.size(), 0);
+  auto widen = [&](const std::vector<std::string>& r) {
+    for (size_t i = 0; i < r.size() && i < w.size(); ++i) w[i] = std::max(w[i], Width(r[i]));
+  };
+  widen(t.header);
+  for (const auto& r : t.rows) widen(r);
+  auto line = [&](const std::vector<std::string>& r) {
+    std::string s;
+    for (size_t i = 0; i < r.size(); ++i) {
+      const std::string pad(w[i] - Width(r[i]), ' ');
+      s += i == 0 ? r[i] + pad : "  " + pad + r[i];
+    }
+    return s + "\n";
+  };
+  std::string s = line(t.header);
+  for (const auto& r : t.rows) s += line(r);
+  return s;
+}
+
+std::string MarkdownTable(const Table& t) {
+  if (t.header.empty()) return "";
+  std::string s = "| " + fmt::format("{}", fmt::join(t.header, " | ")) + " |\n|---|";
+  for (size_t i = 1; i < t.header.size(); ++i) s += "---:|";
+  s += "\n";
+  for (const auto& r : t.rows) s += "| " + fmt::format("{}", fmt::join(r, " | ")) + " |\n";
+  return s;
 }
 
 // Sample frames for the Table 4 sheet: per (class, view), three frames of the
 // first test action (start of closing, two thirds, final grasp).
-std::vector<SheetCell> SampleCells(const ExperimentResult& r, const Dataset& data) {
+std::vector<SheetCell> SampleCells(const MethodRun& r, const Dataset& data) {
   std::vector<SheetCell> cells;
-  const auto& preds = r.eval.predictions;
-  for (const auto& g : r.eval.groups) {
+  const auto& preds = r.predictions;
+  if (preds.size() != r.rows.size()) return cells;
+  for (const auto& g : r.groups) {
     int action = -1, last = 0;
     for (const auto& p : preds)
       if (p.true_class == g.grasp_class && SameView(p.true_view, g.view)) {
@@ -35,7 +132,7 @@ std::vector<SheetCell> SampleCells(const ExperimentResult& r, const Dataset& dat
         if (p.true_class != g.grasp_class || !SameView(p.true_view, g.view) || p.action != action || p.frame != want)
           continue;
         SheetCell c;
-        const size_t row = r.eval.rows[k];
+        const size_t row = r.rows[k];
         c.input = GrayImage(data.width, data.height);
         std::copy_n(data.image(row), data.pixels_per_image(), c.input.pixels.data());
         c.estimate = p.estimate;
@@ -49,67 +146,92 @@ std::vector<SheetCell> SampleCells(const ExperimentResult& r, const Dataset& dat
 
 }  // namespace
 
-std::vector<std::string> WriteReport(const ReportContext& ctx, const std::vector<ExperimentResult>& results) {
+std::string FormatSummaryTable(const std::vector<ReproduceEntry>& entries, const std::string& dataset,
+                               const std::string& experiment) {
+  const PaperTable* t = FindPaperTable(experiment);
+  std::string s = fmt::format("{} on data set '{}'{}: RMS, mean ± sd over repeats\n", experiment, dataset,
+                              t ? " (paper: " + t->caption + ")" : "");
+  s += PlainTable(MakeTable(entries, dataset, experiment, Metric::kRms));
+  const Table esel = MakeTable(entries, dataset, experiment, Metric::kEsel);
+  if (esel.rows.size() > 0) {
+    bool any = false;
+    for (const auto& r : esel.rows)
+      for (size_t i = 1; i < r.size(); ++i) any = any || r[i] != "-";
+    if (any) s += "E_SEL, mean ± sd over repeats\n" + PlainTable(esel);
+  }
+  return s;
+}
+
+std::vector<std::string> WriteReport(const ReportContext& ctx, const std::vector<ReproduceDataset>& datasets,
+                                     const std::vector<ReproduceEntry>& entries) {
   std::vector<std::string> written;
-  const HandModel hand = HandModel::Load(ctx.hand_path.empty() ? HandModel::DefaultPath() : std::filesystem::path(ctx.hand_path));
-  RenderOptions ro;
-  ro.width = ctx.data->width;
-  ro.height = ctx.data->height;
+  const HandModel hand =
+      HandModel::Load(ctx.hand_path.empty() ? HandModel::DefaultPath() : std::filesystem::path(ctx.hand_path));
   std::string md = fmt::format(
       "# grasptune reproduction of the action-tuned architecture\n\n"
-      "grasptune {}, seed {}, {} grid, total {:.1f} s. {}\n\n"
-      "Our figures beside the paper's (Tables 3, 5, 6). RMS = sum ||t - t_hat||^2 / sum ||t - t_bar||^2 per test "
-      "set; E_NORM in degrees over all 16 angles (mean +- population std); E_SEL = % of frames whose own module "
-      "did not give the lowest error.\n\n",
-      kVersion, ctx.seed, ctx.quick ? "quick (one point per network)" : "full", ctx.seconds, ctx.dataset_note);
-  // The data set itself, as `grasptune preview` draws it.
-  WritePng(ctx.out / "dataset_preview.png", MakeContactSheet(*ctx.data, ContactSheetOptions{}));
-  written.push_back("dataset_preview.png");
-  md += "Sample frames of the data set (rows: class and action; column groups: viewpoints; frames "
-        "left to right):\n\n![data set](dataset_preview.png)\n\n";
-  for (const auto& r : results) {
-    const std::string name = r.spec.name;
-    std::filesystem::create_directories(ctx.out / name);
-    WritePredictionsCsv(ctx.out / name / "predictions.csv", r.eval.predictions);
-    written.push_back(name + "/predictions.csv");
-    const PaperTable* t = FindPaperTable(name);
-    md += fmt::format("## {}{}\n\n", name, t ? " (paper " + t->caption + ")" : "");
-    md += fmt::format("Modules: {}; test views: {}. Training {:.1f} s.\n\n", r.module_reports.size(),
-                      fmt::join(r.spec.test_views, ", "), r.build.seconds);
-    md += FormatComparisonMarkdown(name, r.eval.groups) + "\n";
-
-    std::vector<BarGroup> rms, esel;
-    for (const auto& g : r.eval.groups) {
-      const PaperRow* p = FindPaperRow(name, g.grasp_class, g.view);
-      rms.push_back({GroupLabel(r, g), g.rms, p ? std::optional<double>(p->rms) : std::nullopt});
-      esel.push_back({GroupLabel(r, g), g.esel_pct, p ? p->esel_pct : std::nullopt});
+      "grasptune {}, seed {}, {} grid, {} repeats (independent action splits and training seeds), total {:.1f} s.\n\n"
+      "Every cell is the mean ± sample sd over the repeats of one figure per test set (class, view). "
+      "RMS = sum ||t - t_hat||^2 / sum ||t - t_bar||^2 per test set (the paper's definition); E_SEL = % of frames "
+      "whose own module did not give the lowest error (only for methods that select a module); E_NORM = ||t - "
+      "t_hat|| in degrees over the 16 angles (mean over frames, then mean ± sd over repeats).\n\n"
+      "**Only RMS and E_SEL compare with the paper.** The paper's E_NORM has no stated unit (it is the distance "
+      "between 16 glove sensor readings), so our E_NORM in degrees is not comparable with it and is not claimed "
+      "to be at or below it.\n\n"
+      "Methods, all on the same split, PCA features and test frames of a repeat: `action-tuned` (the bank of "
+      "modules, selection by the forward models' reconstruction error; preset `best` = grasptune's defaults, "
+      "`paper` = the paper's configuration), `soft` (every module's candidate weighted by softmax(-err/T), T chosen "
+      "on validation), `oracle` (the candidate of the frame's own module: the bound of selection), `global-mdn` "
+      "(one MDN on the pooled training frames, the same grid: no action tuning), `ridge` (one linear map on the "
+      "pooled training frames, lambda chosen on validation), `knn` (k nearest training frames in feature space, k "
+      "chosen on validation), `mean-pose` (the training mean).\n\n"
+      "Departures of preset `best` from the paper (all switched off in preset `paper`):\n\n",
+      kVersion, ctx.seed, ctx.quick ? "quick (one point per network, short training)" : "full", ctx.repeats,
+      ctx.seconds);
+  for (const auto& d : PaperDepartures())
+    md += fmt::format("- `{}`: {} (paper: {})\n", d.name, d.ours, d.paper);
+  md += "\n";
+  for (const auto& d : datasets) {
+    std::filesystem::create_directories(ctx.out / d.name);
+    WritePng(ctx.out / d.name / "preview.png", MakeContactSheet(d.data, ContactSheetOptions{}));
+    written.push_back(d.name + "/preview.png");
+    md += fmt::format("# Data set `{}`\n\n{} ({}).\n\n![data set {}]({}/preview.png)\n\n", d.name, d.note, d.file,
+                      d.name, d.name);
+    RenderOptions ro;
+    ro.width = d.data.width;
+    ro.height = d.data.height;
+    for (const auto& spec : ExperimentsForViews(d.views, d.classes)) {
+      const PaperTable* t = FindPaperTable(spec.name);
+      md += fmt::format("## {} on `{}`{}\n\n", spec.name, d.name, t ? " (paper " + t->caption + ")" : "");
+      md += fmt::format("Modules at views {}; test views {}.\n\n", fmt::join(spec.module_views, ", "),
+                        fmt::join(spec.test_views, ", "));
+      md += "RMS (mean ± sd over repeats):\n\n" + MarkdownTable(MakeTable(entries, d.name, spec.name, Metric::kRms));
+      if (spec.esel_applies)
+        md += "\nE_SEL (mean ± sd over repeats):\n\n" +
+              MarkdownTable(MakeTable(entries, d.name, spec.name, Metric::kEsel));
+      md += "\nE_NORM in degrees (mean over frames; mean ± sd over repeats; the paper's column has no stated "
+            "unit and is not comparable):\n\n" +
+            MarkdownTable(MakeTable(entries, d.name, spec.name, Metric::kEnorm));
+      for (const auto& e : entries) {
+        if (e.dataset != d.name || e.spec.name != spec.name || !(e.method == MethodSpec{"action-tuned", "best"}))
+          continue;
+        if (e.runs.empty()) continue;
+        std::vector<SheetCell> cells = SampleCells(e.runs.front().run, d.data);
+        if (cells.empty()) continue;
+        const std::string rel = fmt::format("{}/{}/samples.png", d.name, spec.name);
+        std::filesystem::create_directories((ctx.out / rel).parent_path());
+        WritePng(ctx.out / rel, PoseSheet(hand, ro, cells, 3));
+        written.push_back(rel);
+        md += fmt::format("\nSample test frames of action-tuned, repeat 0 (as the paper's Table 4): input | "
+                          "estimated pose rendered from the same view | E_NORM in degrees.\n\n![samples]({})\n",
+                          rel);
+      }
+      md += "\n<details><summary>What each method chose, repeat 0</summary>\n\n";
+      for (const auto& e : entries) {
+        if (e.dataset != d.name || e.spec.name != spec.name || e.runs.empty()) continue;
+        for (const auto& line : e.runs.front().run.notes) md += fmt::format("- {}: {}\n", e.method.Label(), line);
+      }
+      md += "\n</details>\n\n";
     }
-    WritePng(ctx.out / name / "rms.png", BarChart(name + " RMS BY VIEW", rms));
-    written.push_back(name + "/rms.png");
-    md += fmt::format("![RMS by viewpoint]({}/rms.png)\n", name);
-    if (r.spec.esel_applies) {
-      WritePng(ctx.out / name / "esel.png", BarChart(name + " E_SEL % BY VIEW", esel));
-      written.push_back(name + "/esel.png");
-      md += fmt::format("![E_SEL by viewpoint]({}/esel.png)\n", name);
-    }
-    std::vector<SheetCell> cells = SampleCells(r, *ctx.data);
-    if (!cells.empty()) {
-      WritePng(ctx.out / name / "samples.png", PoseSheet(hand, ro, cells, 3));
-      written.push_back(name + "/samples.png");
-      md += fmt::format("\nSample test frames (as the paper's Table 4): input | estimated pose rendered from the "
-                        "same view | E_NORM in degrees.\n\n![samples]({}/samples.png)\n",
-                        name);
-    }
-    md += "\n<details><summary>Model selection per module</summary>\n\n";
-    for (const auto& line : r.module_reports) md += "- " + line + "\n";
-    md += "\n</details>\n\nSelection confusion (rows: true class@view, columns: selected):\n\n";
-    const ConfusionMatrix& c = r.eval.confusion;
-    md += "| true \\ selected | " + fmt::format("{}", fmt::join(c.selected_labels, " | ")) + " |\n|---|";
-    for (size_t k = 0; k < c.selected_labels.size(); ++k) md += "---:|";
-    md += "\n";
-    for (size_t i = 0; i < c.true_labels.size(); ++i)
-      md += "| " + c.true_labels[i] + " | " + fmt::format("{}", fmt::join(c.counts[i], " | ")) + " |\n";
-    md += "\n";
   }
   WriteFileAtomic(ctx.out / "report.md", md);
   written.push_back("report.md");

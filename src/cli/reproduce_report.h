@@ -1,30 +1,59 @@
 #pragma once
-// The files `grasptune reproduce` writes into its output folder besides
-// results.json: per experiment predictions.csv, charts of RMS and E_SEL by
-// viewpoint, a sheet of sample frames (input | estimated pose | E_NORM) like
-// the paper's Table 4, and report.md tying them together.
+// What `grasptune reproduce` writes besides results.json and the predictions
+// files: per data set a contact sheet, per (data set, experiment) a sheet of
+// sample frames of the action-tuned bank (input | estimated pose | E_NORM)
+// like the paper's Table 4, and report.md with the tables of mean +- sd over
+// repeats of every method beside the paper's figures.
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "dataset/dataset.h"
 #include "experiments/experiment.h"
+#include "experiments/protocol.h"
 
 namespace grasptune {
 
+struct ReproduceDataset {
+  std::string name, file, note;
+  nlohmann::json options;  // the generator options
+  std::vector<double> views;
+  std::vector<std::string> classes;
+  Dataset data;
+};
+
+struct ReproduceRun {
+  MethodRun run;  // predictions kept only where the report draws them
+  std::string predictions_file;  // relative to the output folder
+};
+
+// One (experiment, data set, method, preset) and its repeats.
+struct ReproduceEntry {
+  ExperimentSpec spec;
+  std::string dataset;
+  MethodSpec method;
+  std::vector<ReproduceRun> runs;
+};
+
 struct ReportContext {
   std::filesystem::path out;  // output folder
-  const Dataset* data = nullptr;
   std::string hand_path;      // empty: HandModel::DefaultPath()
   double seconds = 0;
   uint64_t seed = 1;
   bool quick = false;
-  std::string dataset_note;   // one line on where the data came from
+  int repeats = 1;
 };
 
-// Writes <name>/predictions.csv, <name>/rms.png, <name>/esel.png (where E_SEL
-// applies), <name>/samples.png for every experiment, then report.md.
-// Returns the paths written, relative to ctx.out.
-std::vector<std::string> WriteReport(const ReportContext& ctx, const std::vector<ExperimentResult>& results);
+// Plain-text tables of one (data set, experiment): RMS and E_SEL, mean +- sd
+// over repeats per method, the paper's figures in the last row.
+std::string FormatSummaryTable(const std::vector<ReproduceEntry>& entries, const std::string& dataset,
+                               const std::string& experiment);
+
+// Writes <dataset>/preview.png, <dataset>/<experiment>/samples.png and
+// report.md. Returns the paths written, relative to ctx.out.
+std::vector<std::string> WriteReport(const ReportContext& ctx, const std::vector<ReproduceDataset>& datasets,
+                                     const std::vector<ReproduceEntry>& entries);
 
 }  // namespace grasptune

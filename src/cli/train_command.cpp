@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cli/cli.h"
+#include "experiments/presets.h"
 #include "dataset/dataset.h"
 #include "experiments/bank_builder.h"
 #include "util/atomic_file.h"
@@ -14,7 +15,7 @@ namespace {
 
 struct TrainArgs {
   std::string data, output, classes = "PG,WH", views = "0", split = "5/5/10", mdn_hidden, mdn_kernels, mlp_hidden, mdn_optimizer,
-      mdn_select = "estimate";
+      mdn_select, preset = "best";
   double elevation = 0;
   uint64_t seed = 1;
   int components = 30, threads = 0;
@@ -30,6 +31,7 @@ void RunTrain(const TrainArgs& a) {
   spec.split = ParseSplit(a.split, "--split");
   spec.seed = a.seed;
   spec.components = a.components;
+  spec.train = BankPreset(a.preset);
   spec.train.threads = a.threads;
   if (a.quick) {
     spec.train.UseQuickGrid();
@@ -47,9 +49,11 @@ void RunTrain(const TrainArgs& a) {
   if (!a.mdn_optimizer.empty()) spec.train.mdn.optimizer = StringToOptimizerType(a.mdn_optimizer);
   if (a.mdn_patience >= 0) spec.train.mdn.optimizer_options.patience = a.mdn_patience;
   if (a.mlp_patience >= 0) spec.train.mlp.optimizer_options.patience = a.mlp_patience;
-  if (a.mdn_select != "estimate" && a.mdn_select != "likelihood")
-    Fail("--mdn-select: expected 'estimate' or 'likelihood', got '{}'", a.mdn_select);
-  spec.train.select_mdn_by_estimate = a.mdn_select == "estimate";
+  if (!a.mdn_select.empty()) {
+    if (a.mdn_select != "estimate" && a.mdn_select != "likelihood")
+      Fail("--mdn-select: expected 'estimate' or 'likelihood', got '{}'", a.mdn_select);
+    spec.train.select_mdn_by_estimate = a.mdn_select == "estimate";
+  }
   std::string why;
   if (!spec.IsValid(&why)) Fail("train: {}", why);
   CheckWritable(a.output, "model file");
@@ -102,7 +106,11 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_option("--mdn-optimizer", a->mdn_optimizer, "MDN optimizer: scg (default), rprop or adam");
   cmd->add_option("--mdn-select", a->mdn_select,
                   "How the MDN grid point is chosen: 'estimate' (lowest validation error of the estimate, "
-                  "the default) or 'likelihood' (highest validation likelihood, the paper's rule)")
+                  "preset best's rule) or 'likelihood' (highest validation likelihood, the paper's rule); "
+                  "default: the preset's");
+  cmd->add_option("--preset", a->preset,
+                  "Training configuration: 'best' (grasptune's defaults) or 'paper' (the paper's: every "
+                  "departure of best switched off); the options above override it")
       ->capture_default_str();
   cmd->add_flag("--quick", a->quick, "One grid point per network (H=9, K=4, L=9): for smoke tests");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");

@@ -97,12 +97,13 @@ RowMatrixF FeaturesOf(const ImageProjector& projector, const Dataset& data, cons
 
 }  // namespace
 
-ModuleBank BuildBank(const Dataset& data, const std::string& source, const BankSpec& spec, BuildSummary* summary,
-                     const std::function<void(long, long)>& progress) {
+PreparedFeatures PrepareFeatures(const Dataset& data, const std::string& source, const BankSpec& spec) {
   std::string why;
   if (!spec.IsValid(&why)) Fail("train: {}", why);
   Stopwatch clock;
-  const ActionSplit split = MakeSplit(ActionsPerClass(data, spec.classes, source), spec.split, spec.seed);
+  PreparedFeatures out;
+  out.split = MakeSplit(ActionsPerClass(data, spec.classes, source), spec.split, spec.seed);
+  const ActionSplit& split = out.split;
 
   struct Part {
     ModuleKey key;
@@ -123,8 +124,7 @@ ModuleBank BuildBank(const Dataset& data, const std::string& source, const BankS
     }
 
   // FE: PCA on the training images of every module, pixels scaled to [0, 1].
-  Stopwatch fe_clock;
-  auto pca = std::make_unique<Pca>(spec.components);
+  auto pca = std::make_shared<Pca>(spec.components);
   {
     const size_t pix = data.pixels_per_image();
     RowMatrixXf images(fe_rows.size(), pix);
@@ -135,10 +135,11 @@ ModuleBank BuildBank(const Dataset& data, const std::string& source, const BankS
     std::mt19937_64 rng(DeriveSeed(spec.seed, "pca"));
     pca->Fit(images, rng);
   }
-  const double fe_seconds = fe_clock.Seconds();
-  const ImageProjector projector(*pca);
+  out.pca = pca;
+  out.fe_images = int(fe_rows.size());
+  out.fe_seconds = clock.Seconds();
+  const ImageProjector projector(*out.pca);
 
-  std::vector<ModuleData> module_data;
   for (const auto& p : parts) {
     ModuleData d;
     d.key = p.key;
@@ -146,12 +147,21 @@ ModuleBank BuildBank(const Dataset& data, const std::string& source, const BankS
     d.t_train = AnglesOf(data, p.train);
     d.x_val = FeaturesOf(projector, data, p.val).cast<double>();
     d.t_val = AnglesOf(data, p.val);
-    module_data.push_back(std::move(d));
+    out.modules.push_back(std::move(d));
+    out.train_rows.push_back(p.train);
+    out.validation_rows.push_back(p.val);
   }
+  return out;
+}
+
+ModuleBank TrainBank(const Dataset& data, const std::string& source, const BankSpec& spec,
+                     const PreparedFeatures& prepared, BuildSummary* summary,
+                     const std::function<void(long, long)>& progress) {
+  Stopwatch clock;
   BankTrainOptions train = spec.train;
   train.seed = spec.seed;
   BankTrainSummary train_summary;
-  std::vector<Module> modules = TrainModules(module_data, train, &train_summary, progress);
+  std::vector<Module> modules = TrainModules(prepared.modules, train, &train_summary, progress);
 
   nlohmann::json dataset_options;
   try {
@@ -164,7 +174,7 @@ ModuleBank BuildBank(const Dataset& data, const std::string& source, const BankS
                          {"elevation", spec.elevation},
                          {"components", spec.components},
                          {"seed", spec.seed},
-                         {"split", split.ToJson()},
+                         {"split", prepared.split.ToJson()},
                          {"train_options", train.ToJson()},
                          {"image_width", data.width},
                          {"image_height", data.height},
@@ -172,13 +182,22 @@ ModuleBank BuildBank(const Dataset& data, const std::string& source, const BankS
                                       {"seed", data.seed},
                                       {"version", data.version},
                                       {"generator_options", dataset_options}}}};
-  ModuleBank bank(std::move(pca), std::move(modules), std::move(info));
+  ModuleBank bank(std::make_unique<Pca>(*prepared.pca), std::move(modules), std::move(info));
   if (summary) {
-    summary->fe_images = int(fe_rows.size());
-    summary->fe_seconds = fe_seconds;
+    summary->fe_images = prepared.fe_images;
+    summary->fe_seconds = prepared.fe_seconds;
     summary->train = train_summary;
     summary->seconds = clock.Seconds();
   }
+  return bank;
+}
+
+ModuleBank BuildBank(const Dataset& data, const std::string& source, const BankSpec& spec, BuildSummary* summary,
+                     const std::function<void(long, long)>& progress) {
+  Stopwatch clock;
+  const PreparedFeatures prepared = PrepareFeatures(data, source, spec);
+  ModuleBank bank = TrainBank(data, source, spec, prepared, summary, progress);
+  if (summary) summary->seconds = clock.Seconds();
   return bank;
 }
 

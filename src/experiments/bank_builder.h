@@ -2,12 +2,14 @@
 // From a data set to a trained ModuleBank and back to test predictions: the
 // steps shared by `grasptune train`, `grasptune eval` and the experiments.
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "bank/bank_training.h"
 #include "bank/module_bank.h"
 #include "dataset/dataset.h"
+#include "features/pca.h"
 #include "experiments/metrics.h"
 #include "experiments/split.h"
 
@@ -39,6 +41,25 @@ struct BuildSummary {
 // Throws Error naming `source` when the data set lacks a class or a view.
 ModuleBank BuildBank(const Dataset& data, const std::string& source, const BankSpec& spec,
                      BuildSummary* summary = nullptr, const std::function<void(long, long)>& progress = nullptr);
+
+// The steps of BuildBank, for callers that train several banks (or other
+// methods) on one split and one feature extractor.
+struct PreparedFeatures {
+  ActionSplit split;
+  std::shared_ptr<const Pca> pca;
+  std::vector<ModuleData> modules;  // per (class, view) of the spec, classes outer
+  std::vector<std::vector<size_t>> train_rows, validation_rows;  // data set rows of each module's frames
+  int fe_images = 0;
+  double fe_seconds = 0;
+};
+// Split, PCA on the training images of every module, features of every
+// module's training and validation frames.
+PreparedFeatures PrepareFeatures(const Dataset& data, const std::string& source, const BankSpec& spec);
+// Trains the modules on `prepared` with spec.train (seed spec.seed); the bank
+// gets its own copy of the PCA.
+ModuleBank TrainBank(const Dataset& data, const std::string& source, const BankSpec& spec,
+                     const PreparedFeatures& prepared, BuildSummary* summary = nullptr,
+                     const std::function<void(long, long)>& progress = nullptr);
 
 // The split stored in a bank built by BuildBank.
 ActionSplit BankSplit(const ModuleBank& bank, const std::string& source);

@@ -1,5 +1,9 @@
 #include "experiments/experiment.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "util/error.h"
 #include "util/progress.h"
 
 namespace grasptune {
@@ -10,6 +14,29 @@ std::vector<ExperimentSpec> PaperExperiments() {
       {"DV-TEST-1", {"PG"}, {-80, -60, -40, -20, 0, 20, 40, 60, 80}, {-80, -60, -40, -20, 0, 20, 40, 60, 80}, true},
       {"DV-TEST-2", {"PG"}, {-80, -40, 0, 40, 80}, {-60, -20, 20, 60}, false},
   };
+}
+
+std::vector<ExperimentSpec> ExperimentsForViews(std::vector<double> views, const std::vector<std::string>& classes) {
+  if (views.empty()) Fail("experiments: no views");
+  std::sort(views.begin(), views.end());
+  std::vector<ExperimentSpec> out;
+  const bool has_wh = std::find(classes.begin(), classes.end(), "WH") != classes.end();
+  const bool has_pg = std::find(classes.begin(), classes.end(), "PG") != classes.end();
+  if (!has_pg) Fail("experiments: the data set needs the class PG");
+  // DA-TEST at the view nearest 0 (0 itself in the paper's set).
+  double front = views.front();
+  for (double v : views)
+    if (std::abs(v) < std::abs(front)) front = v;
+  if (has_wh) out.push_back({"DA-TEST", {"PG", "WH"}, {front}, {front}, true});
+  out.push_back({"DV-TEST-1", {"PG"}, views, views, true});
+  // DV-TEST-2: modules at every other view from the first, tested on the rest
+  // (the paper's 0, +-40, +-80 and +-20, +-60 for its nine views).
+  if (views.size() >= 2) {
+    ExperimentSpec e{"DV-TEST-2", {"PG"}, {}, {}, false};
+    for (size_t i = 0; i < views.size(); ++i) (i % 2 == 0 ? e.module_views : e.test_views).push_back(views[i]);
+    out.push_back(e);
+  }
+  return out;
 }
 
 ExperimentResult RunExperiment(const Dataset& data, const std::string& source, const ExperimentSpec& spec,

@@ -21,6 +21,11 @@ struct ExperimentSpec {
 // DA-TEST (view 0, PG and WH, 2 modules); DV-TEST-1 (PG, 9 views -80..80, 9
 // modules); DV-TEST-2 (PG, modules at 0, +-40, +-80, tested on +-20, +-60).
 std::vector<ExperimentSpec> PaperExperiments();
+// The same three experiments on any set of views (sorted): DA-TEST at the view
+// nearest 0 (only when the classes include WH), DV-TEST-1 on every view,
+// DV-TEST-2 with modules at every other view and tests on the others (only
+// with two views or more). For the paper's nine views: PaperExperiments().
+std::vector<ExperimentSpec> ExperimentsForViews(std::vector<double> views, const std::vector<std::string>& classes);
 
 struct ExperimentOptions {
   SplitOptions split;

@@ -83,8 +83,9 @@ void WritePredictionsCsv(const std::filesystem::path& path, const std::vector<Pr
     for (auto name : AngleNames()) s += fmt::format(",{}{}", prefix, name);
   s += '\n';
   for (const auto& p : predictions) {
-    s += fmt::format("{},{},{},{:g},{},{:g}", p.action, p.frame, p.true_class, p.true_view, p.selected_class,
-                     p.selected_view);
+    // A method that selects no module leaves selected_class and selected_view empty.
+    s += fmt::format("{},{},{},{:g},{},{}", p.action, p.frame, p.true_class, p.true_view, p.selected_class,
+                     p.selected_class.empty() ? std::string() : fmt::format("{:g}", p.selected_view));
     for (int j = 0; j < kNumAngles; ++j) s += fmt::format(",{:.9g}", p.truth[j]);
     for (int j = 0; j < kNumAngles; ++j) s += fmt::format(",{:.9g}", p.estimate[j]);
     s += '\n';
@@ -113,14 +114,16 @@ std::vector<Prediction> ReadPredictionsCsv(const std::filesystem::path& path) {
       p.true_class = f[2];
       p.true_view = std::stod(f[3]);
       p.selected_class = f[4];
-      p.selected_view = std::stod(f[5]);
+      if (p.selected_class.empty() != f[5].empty()) throw std::invalid_argument("selection");
+      p.selected_view = f[5].empty() ? 0 : std::stod(f[5]);
       for (int j = 0; j < kNumAngles; ++j) {
         p.truth[j] = std::stod(f[6 + j]);
         p.estimate[j] = std::stod(f[6 + kNumAngles + j]);
       }
       out.push_back(std::move(p));
     } catch (const std::exception&) {
-      Fail("'{}' line {}: a field is not a number", path.string(), lineno);
+      Fail("'{}' line {}: a field is not a number (or only one of selected_class, selected_view is empty)",
+           path.string(), lineno);
     }
   }
   return out;

@@ -147,6 +147,30 @@ TEST(EstimateCommand, TrainEstimateAndWrongImageSize) {
   EXPECT_EQ(RunArgs({"estimate", data.string(), png.string()}), 1);  // not a model file
 }
 
+TEST(ReproduceCommand, BadOptionsFailBeforeWorkAndLeaveNoOutput) {
+  const fs::path out = Dir() / "reproduce-bad", cache = Dir() / "reproduce-cache";
+  auto run = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args{"reproduce", "--out", out.string(), "--cache", cache.string(), "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return RunArgs(args);
+  };
+  EXPECT_EQ(run({"--repeats", "0"}), 1);
+  EXPECT_EQ(run({"--methods", "action-tuned,svm"}), 1);
+  EXPECT_EQ(run({"--preset", "fancy"}), 1);
+  EXPECT_EQ(run({"--datasets", "paper,nope"}), 1);
+  EXPECT_EQ(run({"--split", "5/5"}), 1);
+  EXPECT_EQ(run({"--views", "a,b"}), 1);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(cache));
+}
+
+TEST(TrainCommand, UnknownPresetIsAnError) {
+  const fs::path data = Dir() / "preset.h5", model = Dir() / "preset.gtm";
+  ASSERT_EQ(RunArgs(Generate(data)), 0);
+  EXPECT_EQ(RunArgs({"train", data.string(), "-o", model.string(), "--preset", "fancy", "-q"}), 1);
+  EXPECT_FALSE(fs::exists(model));
+}
+
 // Removes the scratch directory when all tests are done.
 class CleanUp : public ::testing::Environment {
  public:

@@ -1,0 +1,60 @@
+#include "experiments/baseline.h"
+
+#include <functional>
+#include <utility>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "hand/angles.h"
+#include "util/error.h"
+
+namespace grasptune {
+namespace {
+
+// The registration: name -> factory, in table order.
+const std::vector<std::pair<std::string, std::function<std::unique_ptr<Baseline>()>>>& Registry() {
+  static const std::vector<std::pair<std::string, std::function<std::unique_ptr<Baseline>()>>> table = {
+      {"soft", MakeSoftBaseline},         {"oracle", MakeOracleBaseline}, {"global-mdn", MakeGlobalMdnBaseline},
+      {"ridge", MakeRidgeBaseline},       {"knn", MakeKnnBaseline},       {"mean-pose", MakeMeanPoseBaseline},
+  };
+  return table;
+}
+
+}  // namespace
+
+const std::vector<std::string>& BaselineNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& [name, make] : Registry()) n.push_back(name);
+    return n;
+  }();
+  return names;
+}
+
+std::unique_ptr<Baseline> MakeBaseline(const std::string& name) {
+  for (const auto& [n, make] : Registry())
+    if (n == name) return make();
+  Fail("unknown method '{}' (known: action-tuned, {})", name, fmt::join(BaselineNames(), ", "));
+}
+
+double MeanSquaredError(const Eigen::MatrixXd& estimate, const Eigen::MatrixXd& truth) {
+  if (estimate.rows() != truth.rows() || estimate.cols() != truth.cols() || truth.rows() == 0)
+    Fail("mean squared error: {}x{} estimates for {}x{} targets", estimate.rows(), estimate.cols(), truth.rows(),
+         truth.cols());
+  return (estimate - truth).rowwise().squaredNorm().mean();
+}
+
+BankCandidates ComputeCandidates(const ModuleBank& bank, const Eigen::MatrixXd& x) {
+  BankCandidates c;
+  c.errors.resize(x.rows(), bank.num_modules());
+  for (int j = 0; j < bank.num_modules(); ++j) {
+    const Module& m = bank.modules()[j];
+    Eigen::MatrixXd pose = m.inverse.PredictMostProbable(x);
+    c.errors.col(j) = (m.forward.Predict(pose) - x).rowwise().squaredNorm();
+    c.candidates.push_back(std::move(pose));
+  }
+  return c;
+}
+
+}  // namespace grasptune

@@ -1,0 +1,48 @@
+#include "experiments/presets.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "util/error.h"
+
+namespace grasptune {
+
+const std::vector<PaperDeparture>& PaperDepartures() {
+  // Not departures: the grid (H 5,7,9; K 3..10; L 5,7,9 as Table 1), the
+  // forward model's RProp and its selection by validation error, SCG for the
+  // MDN (the paper names no optimizer; Netlab's default), the iteration cap
+  // and early-stopping patience (the paper states neither). The FE is PCA by
+  // eigen-decomposition, which spans the same subspace as the paper's linear
+  // autoassociative network.
+  static const TrainOptions plain;  // TrainOptions defaults: the plain MDN
+  static const std::vector<PaperDeparture> list = {
+      {"mdn-select-estimate", "MDN grid point with the lowest validation error of its estimate",
+       "MDN grid point with the highest validation likelihood",
+       [](BankTrainOptions& o) { o.select_mdn_by_estimate = false; }},
+      {"mdn-stop-estimate", "MDN early stopping on the validation error of its estimate",
+       "early stopping (if any) on the validation likelihood, the training error function",
+       [](BankTrainOptions& o) { o.mdn.validate_estimate = plain.validate_estimate; }},
+      {"mdn-shared-input-scale", "one scale for all 30 MDN inputs (their relative variances kept)",
+       "each input standardised on its own", [](BankTrainOptions& o) { o.mdn.shared_input_scale = plain.shared_input_scale; }},
+      {"mdn-sigma-floor", "kernel widths floored at 0.3 (standardised target units)",
+       "no floor beyond numerical safety (1e-3)", [](BankTrainOptions& o) { o.mdn.sigma_floor = plain.sigma_floor; }},
+  };
+  return list;
+}
+
+const std::vector<std::string>& BankPresetNames() {
+  static const std::vector<std::string> names{"best", "paper"};
+  return names;
+}
+
+BankTrainOptions BankPreset(const std::string& name) {
+  BankTrainOptions o;
+  if (name == "best") return o;
+  if (name == "paper") {
+    for (const auto& d : PaperDepartures()) d.revert(o);
+    return o;
+  }
+  Fail("unknown preset '{}' (known: {})", name, fmt::join(BankPresetNames(), ", "));
+}
+
+}  // namespace grasptune

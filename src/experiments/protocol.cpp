@@ -1,0 +1,287 @@
+#include "experiments/protocol.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "bank/seeds.h"
+#include "experiments/baseline.h"
+#include "experiments/presets.h"
+#include "util/error.h"
+#include "util/progress.h"
+
+namespace grasptune {
+
+std::string MethodSpec::Label() const { return preset == "best" ? method : fmt::format("{} ({})", method, preset); }
+std::string MethodSpec::Slug() const { return method + "-" + preset; }
+
+std::vector<MethodSpec> DefaultMethods() {
+  std::vector<MethodSpec> m{{"action-tuned", "best"}, {"action-tuned", "paper"}};
+  for (const auto& b : BaselineNames()) m.push_back({b, "best"});
+  return m;
+}
+
+std::vector<std::string> MethodNames() {
+  std::vector<std::string> n{"action-tuned"};
+  for (const auto& b : BaselineNames()) n.push_back(b);
+  return n;
+}
+
+bool ProtocolOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& e) {
+    if (error) *error = e;
+    return false;
+  };
+  if (repeats < 1) return fail("repeats must be at least 1");
+  if (components < 1) return fail("the number of features must be positive");
+  if (threads < 0) return fail("threads must be >= 0");
+  if (methods.empty()) return fail("no methods to run");
+  const auto names = MethodNames();
+  for (const auto& m : methods) {
+    if (std::find(names.begin(), names.end(), m.method) == names.end())
+      return fail(fmt::format("unknown method '{}' (known: {})", m.method, fmt::join(names, ", ")));
+    const auto& presets = BankPresetNames();
+    if (std::find(presets.begin(), presets.end(), m.preset) == presets.end())
+      return fail(fmt::format("unknown preset '{}' (known: {})", m.preset, fmt::join(presets, ", ")));
+    if (m.method != "action-tuned" && m.preset != "best")
+      return fail(fmt::format("method '{}' has only the preset 'best'", m.method));
+  }
+  std::string why;
+  if (!split.IsValid(&why)) return fail(why);
+  return true;
+}
+
+BankTrainOptions ProtocolOptions::TrainOptions(const std::string& preset) const {
+  BankTrainOptions o = BankPreset(preset);
+  if (quick) {
+    o.UseQuickGrid();
+    o.mdn.optimizer_options.max_iterations = 100;
+    o.mlp.optimizer_options.max_iterations = 150;
+  }
+  o.threads = threads;
+  return o;
+}
+
+uint64_t RepeatSeed(uint64_t seed, int repeat) {
+  // Repeat 0 keeps the seed itself, so one repeat is the single run of before.
+  return repeat == 0 ? seed : DeriveSeed(seed, fmt::format("repeat:{}", repeat));
+}
+
+namespace {
+
+Eigen::MatrixXd Stack(const std::vector<ModuleData>& modules, bool train, bool angles) {
+  long n = 0, cols = 0;
+  for (const auto& m : modules) {
+    const Eigen::MatrixXd& a = train ? (angles ? m.t_train : m.x_train) : (angles ? m.t_val : m.x_val);
+    n += a.rows();
+    cols = a.cols();
+  }
+  Eigen::MatrixXd out(n, cols);
+  long r = 0;
+  for (const auto& m : modules) {
+    const Eigen::MatrixXd& a = train ? (angles ? m.t_train : m.x_train) : (angles ? m.t_val : m.x_val);
+    out.middleRows(r, a.rows()) = a;
+    r += a.rows();
+  }
+  return out;
+}
+
+MethodRun MakeRun(const MethodSpec& method, int repeat, uint64_t seed, const ActionSplit& split, const Dataset& data,
+                  const std::vector<size_t>& rows, const Eigen::MatrixXd& angles, const std::vector<int>& selected,
+                  const ModuleBank& bank) {
+  MethodRun run;
+  run.method = method;
+  run.repeat = repeat;
+  run.seed = seed;
+  run.split = split;
+  run.rows = rows;
+  run.selects = !selected.empty();
+  if (angles.rows() != long(rows.size()) || (run.selects && selected.size() != rows.size()))
+    Fail("method {}: {} estimates for {} test frames", method.Label(), angles.rows(), rows.size());
+  for (size_t r = 0; r < rows.size(); ++r) {
+    const size_t i = rows[r];
+    Prediction p;
+    p.action = data.action[i];
+    p.frame = data.frame[i];
+    p.true_class = data.class_names[data.grasp_class[i]];
+    p.true_view = data.view_azimuth_deg[i];
+    if (run.selects) {
+      const Module& sel = bank.modules().at(size_t(selected[r]));
+      p.selected_class = sel.key.grasp_class;
+      p.selected_view = sel.key.azimuth_deg;
+    }
+    p.truth = data.angles(i);
+    p.estimate = angles.row(long(r)).transpose();
+    run.predictions.push_back(std::move(p));
+  }
+  const bool selects = run.selects;
+  run.groups = ComputeMetrics(run.predictions, [&](const std::string& c, double v) {
+    return selects && bank.FindModule(ModuleKey{c, v, 0}) >= 0;
+  });
+  if (selects) run.confusion = SelectionConfusion(run.predictions);
+  return run;
+}
+
+}  // namespace
+
+std::vector<MethodRun> RunRepeat(const Dataset& data, const std::string& source, const ExperimentSpec& spec,
+                                 const ProtocolOptions& options, int repeat,
+                                 const std::function<void(const std::string&)>& status) {
+  std::string why;
+  if (!options.IsValid(&why)) Fail("reproduce: {}", why);
+  auto say = [&](const std::string& s) {
+    if (status) status(s);
+  };
+  const uint64_t seed = RepeatSeed(options.seed, repeat);
+  BankSpec b;
+  b.classes = spec.classes;
+  b.views = spec.module_views;
+  b.split = options.split;
+  b.seed = seed;
+  b.components = options.components;
+  b.train = options.TrainOptions("best");
+  const PreparedFeatures prep = PrepareFeatures(data, source, b);
+  say(fmt::format("split and PCA on {} images in {:.1f} s", prep.fe_images, prep.fe_seconds));
+
+  std::vector<size_t> test_rows;
+  for (const auto& cls : spec.classes)
+    for (double v : spec.test_views) {
+      std::vector<size_t> rows = SelectFrames(data, cls, v, b.elevation, prep.split.test.at(cls));
+      if (rows.empty()) Fail("data set '{}' has no test frames of class {} at view {:g}", source, cls, v);
+      test_rows.insert(test_rows.end(), rows.begin(), rows.end());
+    }
+  std::sort(test_rows.begin(), test_rows.end());
+  const std::vector<uint8_t> images = GatherImages(data, test_rows);
+
+  // The banks: one per preset of action-tuned, and `best` for the methods built on it.
+  std::vector<std::string> presets;
+  for (const auto& m : options.methods) {
+    const std::string p = m.method == "action-tuned" ? m.preset : "best";
+    if (std::find(presets.begin(), presets.end(), p) == presets.end()) presets.push_back(p);
+  }
+  std::map<std::string, ModuleBank> banks;
+  std::map<std::string, double> bank_seconds;
+  std::map<std::string, std::vector<std::string>> bank_reports;
+  for (const auto& p : presets) {
+    BankSpec bp = b;
+    bp.train = options.TrainOptions(p);
+    BuildSummary s;
+    banks.emplace(p, TrainBank(data, source, bp, prep, &s));
+    bank_seconds[p] = s.seconds;
+    bank_reports[p] = s.train.module_reports;
+    say(fmt::format("action-tuned bank ({}) trained in {:.1f} s", p, s.seconds));
+  }
+  const ModuleBank& best = banks.at(presets.front() == "best" ? "best" : presets.front());
+
+  EstimateOptions eo;
+  eo.threads = options.threads;
+  const Estimates test_est = best.Estimate(images.data(), test_rows.size(), eo);
+  BaselineTestData test;
+  test.x = test_est.features.cast<double>();
+  for (size_t i : test_rows) {
+    const std::string& cls = data.class_names[data.grasp_class[i]];
+    const double view = data.view_azimuth_deg[i];
+    const int own = best.FindModule(ModuleKey{cls, view, b.elevation});
+    int nearest = own;
+    for (int j = 0; j < best.num_modules() && own < 0; ++j) {
+      const ModuleKey& k = best.modules()[j].key;
+      if (k.grasp_class != cls) continue;
+      if (nearest < 0 ||
+          std::abs(k.azimuth_deg - view) < std::abs(best.modules()[nearest].key.azimuth_deg - view) - 1e-9)
+        nearest = j;
+    }
+    test.own_module.push_back(own);
+    test.nearest_module.push_back(nearest);
+  }
+
+  BaselineFitData fit;
+  fit.x_train = Stack(prep.modules, true, false);
+  fit.t_train = Stack(prep.modules, true, true);
+  fit.x_val = Stack(prep.modules, false, false);
+  fit.t_val = Stack(prep.modules, false, true);
+  for (size_t m = 0; m < prep.modules.size(); ++m)
+    fit.val_module.insert(fit.val_module.end(), size_t(prep.modules[m].x_val.rows()), int(m));
+  const BankTrainOptions best_options = options.TrainOptions("best");
+  fit.train = &best_options;
+  fit.seed = seed;
+  fit.threads = options.threads;
+  if (banks.count("best")) fit.bank = &banks.at("best");
+
+  std::vector<MethodRun> runs;
+  for (const auto& m : options.methods) {
+    Stopwatch clock;
+    if (m.method == "action-tuned") {
+      const ModuleBank& bank = banks.at(m.preset);
+      const Estimates e = &bank == &best ? test_est : bank.Estimate(images.data(), test_rows.size(), eo);
+      runs.push_back(MakeRun(m, repeat, seed, prep.split, data, test_rows, e.angles.cast<double>(), e.selected, bank));
+      runs.back().notes = bank_reports.at(m.preset);
+      runs.back().seconds = bank_seconds.at(m.preset) + clock.Seconds();
+    } else {
+      std::unique_ptr<Baseline> method = MakeBaseline(m.method);
+      method->Fit(fit);
+      const BaselineOutput out = method->Predict(test);
+      runs.push_back(MakeRun(m, repeat, seed, prep.split, data, test_rows, out.angles, out.selected, best));
+      runs.back().notes = {method->Describe()};
+      runs.back().seconds = clock.Seconds();
+    }
+    say(fmt::format("{} in {:.1f} s", m.Label(), runs.back().seconds));
+  }
+  return runs;
+}
+
+namespace {
+
+void MeanSd(const std::vector<double>& v, double* mean, double* sd) {
+  double s = 0;
+  for (double x : v) s += x;
+  *mean = s / double(v.size());
+  double q = 0;
+  for (double x : v) q += (x - *mean) * (x - *mean);
+  *sd = v.size() > 1 ? std::sqrt(q / double(v.size() - 1)) : 0;
+}
+
+}  // namespace
+
+std::vector<SummaryRow> Summarize(const std::vector<const MethodRun*>& runs) {
+  if (runs.empty()) Fail("summary: no runs");
+  std::vector<SummaryRow> out;
+  for (size_t g = 0; g < runs.front()->groups.size(); ++g) {
+    const GroupMetrics& first = runs.front()->groups[g];
+    std::vector<double> rms, enorm, enorm_std, esel;
+    bool has_esel = true;
+    for (const MethodRun* r : runs) {
+      if (r->groups.size() != runs.front()->groups.size()) Fail("summary: repeats with different rows");
+      const GroupMetrics& m = r->groups[g];
+      if (m.grasp_class != first.grasp_class || !SameView(m.view, first.view))
+        Fail("summary: repeats with different rows");
+      rms.push_back(m.rms);
+      enorm.push_back(m.enorm_mean);
+      enorm_std.push_back(m.enorm_std);
+      if (m.esel_pct)
+        esel.push_back(*m.esel_pct);
+      else
+        has_esel = false;
+    }
+    SummaryRow s;
+    s.grasp_class = first.grasp_class;
+    s.view = first.view;
+    s.repeats = int(runs.size());
+    MeanSd(rms, &s.rms_mean, &s.rms_sd);
+    MeanSd(enorm, &s.enorm_mean, &s.enorm_sd);
+    double unused;
+    MeanSd(enorm_std, &s.enorm_std_mean, &unused);
+    if (has_esel) {
+      double mean, sd;
+      MeanSd(esel, &mean, &sd);
+      s.esel_mean = mean;
+      s.esel_sd = sd;
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace grasptune

@@ -1,0 +1,207 @@
+// End-to-end tests of the experiment pipeline (repeated splits, the bank and
+// every baseline) on a small generated set: 2 classes x 6 actions x 2 views x
+// 8 frames of 24x33 images, split 2/1/3, quick grid.
+#include "experiments/protocol.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "dataset/generator.h"
+#include "experiments/baseline.h"
+#include "experiments/presets.h"
+#include "util/error.h"
+
+namespace grasptune {
+namespace {
+
+GenerateOptions SmallSet() {
+  GenerateOptions o;
+  o.classes = {"PG", "WH"};
+  o.azimuths_deg = {0, 20};
+  o.actions = 6;
+  o.action.frames = 8;
+  o.render.width = 24;
+  o.render.height = 33;
+  o.render.supersample = 1;
+  o.seed = 3;
+  o.threads = 2;
+  return o;
+}
+
+ProtocolOptions SmallProtocol(int threads = 0) {
+  ProtocolOptions p;
+  p.repeats = 2;
+  p.seed = 7;
+  p.split = SplitOptions{2, 1, 3};
+  p.components = 8;
+  p.quick = true;
+  p.threads = threads;
+  return p;
+}
+
+struct Fixture {
+  Dataset data = GenerateDataset(SmallSet());
+  std::vector<ExperimentSpec> specs = ExperimentsForViews({0, 20}, {"PG", "WH"});
+  // runs[experiment][repeat] = every method's run
+  std::vector<std::vector<std::vector<MethodRun>>> runs;
+  Fixture() {
+    const ProtocolOptions p = SmallProtocol();
+    for (const auto& spec : specs) {
+      runs.emplace_back();
+      for (int r = 0; r < p.repeats; ++r) runs.back().push_back(RunRepeat(data, "small set", spec, p, r));
+    }
+  }
+};
+
+const Fixture& Shared() {
+  static const Fixture f;
+  return f;
+}
+
+TEST(Protocol, ExperimentsForViewsFollowThePaper) {
+  const auto paper = ExperimentsForViews({80, 60, 40, 20, 0, -20, -40, -60, -80}, {"PG", "WH"});
+  const auto want = PaperExperiments();
+  ASSERT_EQ(paper.size(), want.size());
+  for (size_t i = 0; i < want.size(); ++i) {
+    EXPECT_EQ(paper[i].name, want[i].name);
+    EXPECT_EQ(paper[i].classes, want[i].classes);
+    EXPECT_EQ(paper[i].module_views, want[i].module_views);
+    EXPECT_EQ(paper[i].test_views, want[i].test_views);
+    EXPECT_EQ(paper[i].esel_applies, want[i].esel_applies);
+  }
+}
+
+TEST(Protocol, TestFramesComeOnlyFromTestActionsAndEachIsPredictedOncePerMethod) {
+  const Fixture& f = Shared();
+  ASSERT_EQ(f.specs.size(), 3u);
+  for (size_t e = 0; e < f.specs.size(); ++e) {
+    const ExperimentSpec& spec = f.specs[e];
+    for (const auto& repeat : f.runs[e]) {
+      ASSERT_EQ(repeat.size(), DefaultMethods().size());
+      // Every frame of a test action at a test view, and nothing else.
+      const ActionSplit& split = repeat.front().split;
+      std::vector<size_t> want;
+      for (const auto& cls : spec.classes)
+        for (double v : spec.test_views)
+          for (size_t i : SelectFrames(f.data, cls, v, 0, split.test.at(cls))) want.push_back(i);
+      std::sort(want.begin(), want.end());
+      ASSERT_FALSE(want.empty());
+      for (const MethodRun& run : repeat) {
+        SCOPED_TRACE(spec.name + " " + run.method.Label() + " repeat " + std::to_string(run.repeat));
+        EXPECT_EQ(run.rows, want);
+        EXPECT_EQ(std::set<size_t>(run.rows.begin(), run.rows.end()).size(), run.rows.size());
+        ASSERT_EQ(run.predictions.size(), run.rows.size());
+        for (size_t k = 0; k < run.rows.size(); ++k) {
+          const Prediction& p = run.predictions[k];
+          EXPECT_EQ(split.PartOf(p.true_class, p.action), SplitPart::kTest);
+          EXPECT_EQ(p.action, f.data.action[run.rows[k]]);
+          EXPECT_TRUE(p.estimate.allFinite());
+        }
+        // The same split for every method of a repeat.
+        EXPECT_EQ(run.split.ToJson(), split.ToJson());
+        int frames = 0;
+        for (const auto& g : run.groups) frames += g.frames;
+        EXPECT_EQ(frames, int(want.size()));
+      }
+    }
+  }
+}
+
+TEST(Protocol, EselIsNullOnlyWhereTheOwnModuleDoesNotExist) {
+  const Fixture& f = Shared();
+  for (size_t e = 0; e < f.specs.size(); ++e)
+    for (const auto& repeat : f.runs[e])
+      for (const MethodRun& run : repeat) {
+        SCOPED_TRACE(f.specs[e].name + " " + run.method.Label());
+        const bool selects = run.method.method == "action-tuned" || run.method.method == "soft" ||
+                             run.method.method == "oracle";
+        EXPECT_EQ(run.selects, selects);
+        for (const auto& g : run.groups) {
+          const bool own = std::any_of(f.specs[e].module_views.begin(), f.specs[e].module_views.end(),
+                                       [&](double v) { return SameView(v, g.view); });
+          EXPECT_EQ(g.esel_pct.has_value(), selects && own) << g.grasp_class << " " << g.view;
+          if (run.method.method == "oracle" && g.esel_pct) {
+            EXPECT_EQ(*g.esel_pct, 0.0);
+          }
+          EXPECT_TRUE(std::isfinite(g.rms));
+        }
+        for (const auto& p : run.predictions) EXPECT_EQ(p.selected_class.empty(), !selects);
+      }
+}
+
+TEST(Protocol, RepeatsUseDifferentSplitsAndSeeds) {
+  const Fixture& f = Shared();
+  for (size_t e = 0; e < f.specs.size(); ++e) {
+    const auto& a = f.runs[e][0].front();
+    const auto& b = f.runs[e][1].front();
+    EXPECT_NE(a.seed, b.seed);
+    EXPECT_NE(a.split.ToJson()["train"], b.split.ToJson()["train"]) << f.specs[e].name;
+  }
+  EXPECT_EQ(RepeatSeed(7, 0), 7u);
+}
+
+TEST(Protocol, SummaryIsMeanAndSampleSdOverRepeats) {
+  const Fixture& f = Shared();
+  const auto& repeats = f.runs[0];
+  std::vector<const MethodRun*> runs{&repeats[0][0], &repeats[1][0]};
+  const std::vector<SummaryRow> s = Summarize(runs);
+  ASSERT_EQ(s.size(), runs[0]->groups.size());
+  const double a = runs[0]->groups[0].rms, b = runs[1]->groups[0].rms;
+  EXPECT_NEAR(s[0].rms_mean, (a + b) / 2, 1e-12);
+  EXPECT_NEAR(s[0].rms_sd, std::abs(a - b) / std::sqrt(2.0), 1e-12);
+  EXPECT_EQ(s[0].repeats, 2);
+}
+
+TEST(Protocol, SameSeedGivesTheSameEstimatesWhateverTheThreadCount) {
+  const Fixture& f = Shared();
+  const std::vector<MethodRun> one = RunRepeat(f.data, "small set", f.specs[0], SmallProtocol(1), 1);
+  const std::vector<MethodRun>& many = f.runs[0][1];
+  ASSERT_EQ(one.size(), many.size());
+  for (size_t m = 0; m < one.size(); ++m) {
+    SCOPED_TRACE(one[m].method.Label());
+    ASSERT_EQ(one[m].predictions.size(), many[m].predictions.size());
+    for (size_t k = 0; k < one[m].predictions.size(); ++k) {
+      EXPECT_EQ(one[m].predictions[k].estimate, many[m].predictions[k].estimate);
+      EXPECT_EQ(one[m].predictions[k].selected_view, many[m].predictions[k].selected_view);
+    }
+  }
+}
+
+TEST(Protocol, OptionsAreChecked) {
+  ProtocolOptions p = SmallProtocol();
+  std::string why;
+  EXPECT_TRUE(p.IsValid(&why)) << why;
+  p.repeats = 0;
+  EXPECT_FALSE(p.IsValid(&why));
+  p = SmallProtocol();
+  p.methods = {{"ridge", "paper"}};
+  EXPECT_FALSE(p.IsValid(&why));
+  p.methods = {{"no-such-method", "best"}};
+  EXPECT_FALSE(p.IsValid(&why));
+  EXPECT_NE(why.find("no-such-method"), std::string::npos);
+}
+
+TEST(Presets, PaperSwitchesOffEveryDeparture) {
+  const BankTrainOptions best = BankPreset("best"), paper = BankPreset("paper");
+  EXPECT_TRUE(best.select_mdn_by_estimate);
+  EXPECT_FALSE(paper.select_mdn_by_estimate);
+  EXPECT_FALSE(paper.mdn.validate_estimate);
+  EXPECT_FALSE(paper.mdn.shared_input_scale);
+  EXPECT_EQ(paper.mdn.sigma_floor, TrainOptions{}.sigma_floor);
+  // The grid is the paper's in both.
+  EXPECT_EQ(paper.mdn_hidden, best.mdn_hidden);
+  EXPECT_EQ(paper.mdn_kernels, best.mdn_kernels);
+  // Each departure alone changes `best`.
+  for (const auto& d : PaperDepartures()) {
+    BankTrainOptions o = best;
+    d.revert(o);
+    EXPECT_NE(o.ToJson(), best.ToJson()) << d.name;
+  }
+  EXPECT_THROW(BankPreset("fancy"), Error);
+}
+
+}  // namespace
+}  // namespace grasptune
