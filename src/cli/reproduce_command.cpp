@@ -41,7 +41,7 @@ struct ReproduceArgs {
 
 // A named data set from the cache, keyed by a hash of its options, or
 // generated and cached.
-ReproduceDataset LoadDataset(const std::string& name, const ReproduceArgs& a) {
+GenerateOptions DatasetOptions(const std::string& name, const ReproduceArgs& a) {
   GenerateOptions g = DatasetPreset(name);
   g.seed = a.seed;
   g.threads = a.threads;
@@ -51,6 +51,10 @@ ReproduceDataset LoadDataset(const std::string& name, const ReproduceArgs& a) {
   if (a.frames > 0) g.action.frames = a.frames;
   std::string why;
   if (!g.IsValid(&why)) Fail("reproduce: data set '{}': {}", name, why);
+  return g;
+}
+
+ReproduceDataset LoadDataset(const std::string& name, const GenerateOptions& g, const ReproduceArgs& a) {
   GenerateOptions keyed = g;
   keyed.threads = 0;  // the thread count does not change the data
   const std::string json = keyed.ToJson();
@@ -125,14 +129,19 @@ void RunReproduce(const ReproduceArgs& a) {
   if (!options.IsValid(&why)) Fail("reproduce: {}", why);
   const std::vector<std::string> names = a.datasets.empty() ? DatasetPresetNames() : SplitList(a.datasets);
   if (names.empty()) Fail("--datasets: no data set given (known: {})", fmt::join(DatasetPresetNames(), ", "));
-  for (const auto& n : names) DatasetPreset(n);  // throws on an unknown name
+  std::vector<GenerateOptions> generate;  // every option checked before any output
+  for (const auto& n : names) generate.push_back(DatasetOptions(n, a));
   std::filesystem::create_directories(a.out);
   CheckWritable(std::filesystem::path(a.out) / "results.json", "output folder");
+  // A results.json of an earlier run would name predictions files that this
+  // run overwrites: remove it, so the folder never holds a results.json that
+  // disagrees with its CSV files (the new one is written, whole, at the end).
+  std::filesystem::remove(std::filesystem::path(a.out) / "results.json");
 
   std::vector<ReproduceDataset> datasets;
-  for (const auto& n : names) {
-    datasets.push_back(LoadDataset(n, a));
-    std::printf("reproduce: data set %s: %s\n", n.c_str(), datasets.back().note.c_str());
+  for (size_t i = 0; i < names.size(); ++i) {
+    datasets.push_back(LoadDataset(names[i], generate[i], a));
+    std::printf("reproduce: data set %s: %s\n", names[i].c_str(), datasets.back().note.c_str());
   }
   long total_steps = 0, step = 0;
   for (const auto& d : datasets) total_steps += long(ExperimentsForViews(d.views, d.classes).size()) * a.repeats;
