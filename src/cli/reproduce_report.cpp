@@ -194,8 +194,7 @@ std::vector<std::string> WriteReport(const ReportContext& ctx, const std::vector
     std::filesystem::create_directories(ctx.out / d.name);
     WritePng(ctx.out / d.name / "preview.png", MakeContactSheet(d.data, ContactSheetOptions{}));
     written.push_back(d.name + "/preview.png");
-    md += fmt::format("# Data set `{}`\n\n{} ({}).\n\n![data set {}]({}/preview.png)\n\n", d.name, d.note, d.file,
-                      d.name, d.name);
+    md += fmt::format("# Data set `{}`\n\n{}.\n\n![data set {}]({}/preview.png)\n\n", d.name, d.note, d.name, d.name);
     RenderOptions ro;
     ro.width = d.data.width;
     ro.height = d.data.height;
