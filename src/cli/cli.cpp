@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "features/feature_extractor.h"
 #include "util/error.h"
 #include "util/version.h"
 
@@ -21,6 +22,12 @@ std::vector<std::string> SplitList(const std::string& text) {
   }
   if (!cur.empty()) out.push_back(cur);
   return out;
+}
+
+std::string FeatureHelp() {
+  std::string s = "Feature extractor:";
+  for (const auto& [name, description] : FeatureExtractorNames()) s += fmt::format("\n  {}: {}", name, description);
+  return s;
 }
 
 namespace {

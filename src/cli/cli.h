@@ -24,5 +24,7 @@ std::vector<double> ParseRange(const std::string& text, const std::string& optio
 // Parses "WxH" into width and height.
 std::pair<int, int> ParseSize(const std::string& text, const std::string& option);
 std::vector<std::string> SplitList(const std::string& text);
+// --features help: every registered feature extractor with its description.
+std::string FeatureHelp();
 
 }  // namespace grasptune

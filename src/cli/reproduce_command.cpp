@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "bank/projection_kernel_choice.h"
 #include "cli/cli.h"
 #include "cli/reproduce_report.h"
 #include "dataset/dataset_presets.h"
@@ -36,6 +37,7 @@ struct ReproduceArgs {
   std::string datasets, methods, presets = "best,paper", views, split = "5/5/10";
   uint64_t seed = 1;
   int threads = 0, repeats = 5, actions = 0, frames = 0, components = 30;
+  std::string features = "pca";
   bool quick = false, quiet = false;
 };
 
@@ -123,6 +125,7 @@ void RunReproduce(const ReproduceArgs& a) {
   options.split = ParseSplit(a.split, "--split");
   options.quick = a.quick;
   options.components = a.components;
+  options.features = a.features;
   options.threads = a.threads;
   options.methods = ParseMethods(a);
   std::string why;
@@ -191,7 +194,7 @@ void RunReproduce(const ReproduceArgs& a) {
     for (const auto& spec : ExperimentsForViews(d.views, d.classes))
       std::printf("\n%s", FormatSummaryTable(entries, d.name, spec.name).c_str());
 
-  ReportContext ctx{a.out, a.hand, seconds, a.seed, a.quick, a.repeats};
+  ReportContext ctx{a.out, a.hand, seconds, a.seed, a.quick, a.repeats, a.features, a.components};
   std::vector<std::string> written = WriteReport(ctx, datasets, entries);
 
   nlohmann::json jd = nlohmann::json::array();
@@ -244,6 +247,8 @@ void RunReproduce(const ReproduceArgs& a) {
     departures.push_back({{"name", d.name}, {"best", d.ours}, {"paper", d.paper}});
   nlohmann::json j = {{"version", kVersion},   {"seed", a.seed},         {"seconds", seconds},
                       {"repeats", a.repeats},  {"quick", a.quick},       {"split", options.split.ToString()},
+                      {"features", options.features}, {"components", options.components},
+                      {"kernel", ProjectionKernelName()},
                       {"datasets", jd},        {"experiments", je},      {"paper_departures", departures}};
   WriteFileAtomic(std::filesystem::path(a.out) / "results.json", j.dump(1) + "\n");
   written.push_back("results.json");
@@ -276,7 +281,8 @@ void AddReproduceCommand(CLI::App& app) {
   cmd->add_option("--views", a->views, "Data set view azimuths instead of the preset's (start:step:stop or a list)");
   cmd->add_option("--actions", a->actions, "Actions per class instead of the preset's (small runs, tests)");
   cmd->add_option("--frames", a->frames, "Frames per action instead of the preset's (small runs, tests)");
-  cmd->add_option("--components", a->components, "PCA features D (the paper's 30)")->capture_default_str();
+  cmd->add_option("--components", a->components, "Features D (the paper's 30)")->capture_default_str();
+  cmd->add_option("--features", a->features, FeatureHelp())->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--hand", a->hand, "Hand model (glTF; default data/hand/right.glb)");
   cmd->add_flag("--quick", a->quick, "One grid point per network and short training (a smoke test, not the paper)");

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "bank/projection_kernel_choice.h"
 #include "cli/contact_sheet.h"
 #include "cli/report_pictures.h"
 #include "experiments/paper_results.h"
@@ -169,7 +170,8 @@ std::vector<std::string> WriteReport(const ReportContext& ctx, const std::vector
       HandModel::Load(ctx.hand_path.empty() ? HandModel::DefaultPath() : std::filesystem::path(ctx.hand_path));
   std::string md = fmt::format(
       "# grasptune reproduction of the action-tuned architecture\n\n"
-      "grasptune {}, seed {}, {} grid, {} repeats (independent action splits and training seeds), total {:.1f} s.\n\n"
+      "grasptune {}, seed {}, {} grid, {} repeats (independent action splits and training seeds), features `{}` "
+      "(D = {}), projection kernel `{}`, total {:.1f} s.\n\n"
       "Every cell is the mean ± sample sd over the repeats of one figure per test set (class, view). "
       "RMS = sum ||t - t_hat||^2 / sum ||t - t_bar||^2 per test set (the paper's definition); E_SEL = % of frames "
       "whose own module did not give the lowest error (only for methods that select a module); E_NORM = ||t - "
@@ -186,7 +188,7 @@ std::vector<std::string> WriteReport(const ReportContext& ctx, const std::vector
       "chosen on validation), `mean-pose` (the training mean).\n\n"
       "Departures of preset `best` from the paper (all switched off in preset `paper`):\n\n",
       kVersion, ctx.seed, ctx.quick ? "quick (one point per network, short training)" : "full", ctx.repeats,
-      ctx.seconds);
+      ctx.features, ctx.components, ProjectionKernelName(), ctx.seconds);
   for (const auto& d : PaperDepartures())
     md += fmt::format("- `{}`: {} (paper: {})\n", d.name, d.ours, d.paper);
   md += "\n";

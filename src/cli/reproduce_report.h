@@ -44,6 +44,8 @@ struct ReportContext {
   uint64_t seed = 1;
   bool quick = false;
   int repeats = 1;
+  std::string features = "pca";
+  int components = 30;
 };
 
 // Plain-text tables of one (data set, experiment): RMS and E_SEL, mean +- sd

@@ -19,6 +19,7 @@ struct TrainArgs {
   double elevation = 0;
   uint64_t seed = 1;
   int components = 30, threads = 0;
+  std::string features = "pca";
   int mdn_iterations = -1, mlp_iterations = -1, mdn_patience = -1, mlp_patience = -1;
   bool quick = false, quiet = false;
 };
@@ -31,6 +32,7 @@ void RunTrain(const TrainArgs& a) {
   spec.split = ParseSplit(a.split, "--split");
   spec.seed = a.seed;
   spec.components = a.components;
+  spec.features = a.features;
   spec.train = BankPreset(a.preset);
   spec.train.threads = a.threads;
   if (a.quick) {
@@ -94,7 +96,8 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_option("--elevation", a->elevation, "View elevation of the modules (degrees)")->capture_default_str();
   cmd->add_option("--split", a->split, "Actions per class for training/validation/test")->capture_default_str();
   cmd->add_option("--seed", a->seed, "Seed of the split, the PCA and every training job")->capture_default_str();
-  cmd->add_option("--components", a->components, "Number of PCA features D")->capture_default_str();
+  cmd->add_option("--components", a->components, "Number of features D")->capture_default_str();
+  cmd->add_option("--features", a->features, FeatureHelp())->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--mdn-iterations", a->mdn_iterations, fmt::format("Cap on SCG iterations per MDN (default {})", defaults.mdn.optimizer_options.max_iterations));
   cmd->add_option("--mlp-iterations", a->mlp_iterations, fmt::format("Cap on RProp iterations per forward MLP (default {})", defaults.mlp.optimizer_options.max_iterations));

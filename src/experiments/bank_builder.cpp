@@ -123,8 +123,9 @@ PreparedFeatures PrepareFeatures(const Dataset& data, const std::string& source,
       parts.push_back(std::move(p));
     }
 
-  // FE: PCA on the training images of every module, pixels scaled to [0, 1].
-  auto pca = std::make_shared<Pca>(spec.components);
+  // FE: fitted on the training images of every module, pixels scaled to [0, 1].
+  std::shared_ptr<FeatureExtractor> fe =
+      MakeFeatureExtractor({spec.features, spec.components, data.height, data.width});
   {
     const size_t pix = data.pixels_per_image();
     RowMatrixXf images(fe_rows.size(), pix);
@@ -133,12 +134,12 @@ PreparedFeatures PrepareFeatures(const Dataset& data, const std::string& source,
       for (size_t k = 0; k < pix; ++k) images(r, k) = src[k] * (1.0f / 255.0f);
     }
     std::mt19937_64 rng(DeriveSeed(spec.seed, "pca"));
-    pca->Fit(images, rng);
+    fe->Fit(images, rng);
   }
-  out.pca = pca;
+  out.extractor = fe;
   out.fe_images = int(fe_rows.size());
   out.fe_seconds = clock.Seconds();
-  const ImageProjector projector(*out.pca);
+  const ImageProjector projector(*out.extractor);
 
   for (const auto& p : parts) {
     ModuleData d;
@@ -173,6 +174,7 @@ ModuleBank TrainBank(const Dataset& data, const std::string& source, const BankS
                          {"views", spec.views},
                          {"elevation", spec.elevation},
                          {"components", spec.components},
+                         {"features", spec.features},
                          {"seed", spec.seed},
                          {"split", prepared.split.ToJson()},
                          {"train_options", train.ToJson()},
@@ -182,7 +184,7 @@ ModuleBank TrainBank(const Dataset& data, const std::string& source, const BankS
                                       {"seed", data.seed},
                                       {"version", data.version},
                                       {"generator_options", dataset_options}}}};
-  ModuleBank bank(std::make_unique<Pca>(*prepared.pca), std::move(modules), std::move(info));
+  ModuleBank bank(CloneFeatureExtractor(*prepared.extractor), std::move(modules), std::move(info));
   if (summary) {
     summary->fe_images = prepared.fe_images;
     summary->fe_seconds = prepared.fe_seconds;

@@ -22,6 +22,7 @@ struct BankSpec {
   SplitOptions split;
   uint64_t seed = 1;       // split, PCA and every training job derive from it
   int components = 30;     // D
+  std::string features = "pca";  // a registered feature extractor (features/feature_extractor.h)
   BankTrainOptions train;  // its seed is replaced by `seed`
   bool IsValid(std::string* error) const;
 };
@@ -46,17 +47,17 @@ ModuleBank BuildBank(const Dataset& data, const std::string& source, const BankS
 // methods) on one split and one feature extractor.
 struct PreparedFeatures {
   ActionSplit split;
-  std::shared_ptr<const Pca> pca;
+  std::shared_ptr<const FeatureExtractor> extractor;
   std::vector<ModuleData> modules;  // per (class, view) of the spec, classes outer
   std::vector<std::vector<size_t>> train_rows, validation_rows;  // data set rows of each module's frames
   int fe_images = 0;
   double fe_seconds = 0;
 };
-// Split, PCA on the training images of every module, features of every
+// Split, the feature extractor (spec.features, PCA by default) fitted on the training images of every module, features of every
 // module's training and validation frames.
 PreparedFeatures PrepareFeatures(const Dataset& data, const std::string& source, const BankSpec& spec);
 // Trains the modules on `prepared` with spec.train (seed spec.seed); the bank
-// gets its own copy of the PCA.
+// gets its own copy of the feature extractor.
 ModuleBank TrainBank(const Dataset& data, const std::string& source, const BankSpec& spec,
                      const PreparedFeatures& prepared, BuildSummary* summary = nullptr,
                      const std::function<void(long, long)>& progress = nullptr);

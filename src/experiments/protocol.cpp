@@ -142,9 +142,10 @@ std::vector<MethodRun> RunRepeat(const Dataset& data, const std::string& source,
   b.split = options.split;
   b.seed = seed;
   b.components = options.components;
+  b.features = options.features;
   b.train = options.TrainOptions("best");
   const PreparedFeatures prep = PrepareFeatures(data, source, b);
-  say(fmt::format("split and PCA on {} images in {:.1f} s", prep.fe_images, prep.fe_seconds));
+  say(fmt::format("split and {} features on {} images in {:.1f} s", b.features, prep.fe_images, prep.fe_seconds));
 
   std::vector<size_t> test_rows;
   for (const auto& cls : spec.classes)

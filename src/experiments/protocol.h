@@ -35,6 +35,7 @@ struct ProtocolOptions {
   uint64_t seed = 1;
   SplitOptions split;
   int components = 30;
+  std::string features = "pca";  // registered feature extractor of every method
   // One grid point per network and short training, for both presets (smoke
   // tests, not the paper).
   bool quick = false;

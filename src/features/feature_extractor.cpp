@@ -68,4 +68,11 @@ std::unique_ptr<FeatureExtractor> LoadFeatureExtractor(ArchiveReader& in) {
   Fail("model file '{}': unknown feature extractor '{}' (known: {})", in.source(), child.kind(), KnownNames());
 }
 
+std::unique_ptr<FeatureExtractor> CloneFeatureExtractor(const FeatureExtractor& fe) {
+  ArchiveWriter w("features");
+  SaveFeatureExtractor(fe, w);
+  ArchiveReader r(w.Bytes(), "features", "copy of the " + fe.name() + " extractor");
+  return LoadFeatureExtractor(r);
+}
+
 }  // namespace grasptune

@@ -49,5 +49,7 @@ std::unique_ptr<FeatureExtractor> MakeFeatureExtractor(const FeatureSpec& spec);
 // Writes name() then the extractor's fields into a child archive "extractor".
 void SaveFeatureExtractor(const FeatureExtractor& fe, ArchiveWriter& out);
 std::unique_ptr<FeatureExtractor> LoadFeatureExtractor(ArchiveReader& in);
+// A fitted copy (through its saved fields, so every kind copies alike).
+std::unique_ptr<FeatureExtractor> CloneFeatureExtractor(const FeatureExtractor& fe);
 
 }  // namespace grasptune
