@@ -5,11 +5,8 @@
 // grid point), and the selection is made after all finish (strictly better
 // wins, so the first grid point wins ties): the same result whatever the
 // thread count.
-#include <omp.h>
-
 #include <cmath>
 #include <limits>
-#include <mutex>
 
 #include <fmt/format.h>
 
@@ -17,6 +14,7 @@
 #include "experiments/baseline.h"
 #include "hand/angles.h"
 #include "util/error.h"
+#include "util/parallel.h"
 
 namespace grasptune {
 namespace {
@@ -36,26 +34,16 @@ class GlobalMdn : public Baseline {
       for (int k : o.mdn_kernels) grid.push_back({h, k});
     std::vector<Mdn> nets(grid.size());
     std::vector<double> score(grid.size(), std::numeric_limits<double>::infinity());
-    std::string error;
-    std::mutex mu;
-    const int nt = d.threads > 0 ? d.threads : omp_get_max_threads();
-#pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
-    for (long g = 0; g < long(grid.size()); ++g) {
-      try {
-        TrainOptions t = o.mdn;
-        t.seed = DeriveSeed(d.seed, fmt::format("global-mdn:H{}:K{}", grid[g].hidden, grid[g].kernels));
-        Mdn m(int(d.x_train.cols()), grid[g].hidden, grid[g].kernels, kNumAngles);
-        TrainMdn(m, d.x_train, d.t_train, d.x_val, d.t_val, t);
-        const double s = o.select_mdn_by_estimate ? MeanSquaredError(m.PredictMostProbable(d.x_val), d.t_val)
-                                                  : m.MeanNegLogLikelihood(d.x_val, d.t_val);
-        score[g] = std::isfinite(s) ? s : std::numeric_limits<double>::infinity();
-        nets[g] = std::move(m);
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (error.empty()) error = e.what();
-      }
-    }
-    if (!error.empty()) Fail("global-mdn: {}", error);
+    ParallelFor(long(grid.size()), d.threads, [&](long g) {
+      TrainOptions t = o.mdn;
+      t.seed = DeriveSeed(d.seed, fmt::format("global-mdn:H{}:K{}", grid[g].hidden, grid[g].kernels));
+      Mdn m(int(d.x_train.cols()), grid[g].hidden, grid[g].kernels, kNumAngles);
+      TrainMdn(m, d.x_train, d.t_train, d.x_val, d.t_val, t);
+      const double s = o.select_mdn_by_estimate ? MeanSquaredError(m.PredictMostProbable(d.x_val), d.t_val)
+                                                : m.MeanNegLogLikelihood(d.x_val, d.t_val);
+      score[g] = std::isfinite(s) ? s : std::numeric_limits<double>::infinity();
+      nets[g] = std::move(m);
+    });
     int best = -1;
     for (int g = 0; g < int(grid.size()); ++g)
       if (std::isfinite(score[g]) && (best < 0 || score[g] < score[best])) best = g;
