@@ -1,5 +1,9 @@
 #include "bank/projection_kernel.h"
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <cpuid.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -113,6 +117,16 @@ const char* Int16KernelName(Int16Kernel k) {
   return "unknown";
 }
 
+#if defined(__x86_64__) || defined(__i386__)
+// AVX-VNNI (CPUID leaf 7, sub-leaf 1, EAX bit 4), asked of the CPU directly:
+// clang 14's __builtin_cpu_supports does not know the name.
+static bool HasAvxVnni() {
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  if (!__get_cpuid_count(7, 1, &a, &b, &c, &d)) return false;
+  return (a >> 4) & 1u;
+}
+#endif
+
 bool Int16KernelSupported(Int16Kernel k) {
   if (Find(k) == nullptr) return false;
 #if defined(__x86_64__)
@@ -125,7 +139,7 @@ bool Int16KernelSupported(Int16Kernel k) {
     case Int16Kernel::kAvx512Vnni:
       return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
              __builtin_cpu_supports("avx512vnni");
-    case Int16Kernel::kAvxVnni: return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("avxvnni");
+    case Int16Kernel::kAvxVnni: return __builtin_cpu_supports("avx2") && HasAvxVnni();
   }
   return false;
 #else
