@@ -8,6 +8,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#if defined(__x86_64__)
+#include <cpuid.h>
+#endif
+
 #if defined(__x86_64__) && defined(__AVX2__)
 #error "cpu_baseline_check.cpp must be built for plain x86-64 (see CMakeLists.txt)"
 #endif
@@ -21,13 +25,23 @@ struct Feature {
 };
 
 #if defined(__x86_64__)
+// Bit `bit` of register `reg` (0 EAX, 1 EBX, 2 ECX, 3 EDX) of CPUID leaf
+// `leaf`: for the features whose names clang 14's __builtin_cpu_supports
+// does not know (F16C, LZCNT, MOVBE).
+bool CpuidBit(unsigned leaf, int reg, int bit) {
+  unsigned r[4] = {0, 0, 0, 0};
+  if (!__get_cpuid(leaf, &r[0], &r[1], &r[2], &r[3])) return false;
+  return (r[reg] >> bit) & 1u;
+}
+
 // __builtin_cpu_supports takes only string literals, hence one function each.
 // For AVX, AVX2 and FMA it also asks the OS (XGETBV) whether it saves ymm.
 #define GT_FEATURE(label, cpuid_name) {label, [] { return bool(__builtin_cpu_supports(cpuid_name)); }}
 const Feature kFeatures[kNumBaselineFeatures] = {
     GT_FEATURE("AVX2", "avx2"),     GT_FEATURE("FMA", "fma"),         GT_FEATURE("AVX", "avx"),
-    GT_FEATURE("BMI1", "bmi"),      GT_FEATURE("BMI2", "bmi2"),       GT_FEATURE("F16C", "f16c"),
-    GT_FEATURE("LZCNT", "lzcnt"),   GT_FEATURE("MOVBE", "movbe"),     GT_FEATURE("SSE3", "sse3"),
+    GT_FEATURE("BMI1", "bmi"),      GT_FEATURE("BMI2", "bmi2"),       {"F16C", [] { return CpuidBit(1, 2, 29); }},
+    {"LZCNT", [] { return CpuidBit(0x80000001u, 2, 5); }},  {"MOVBE", [] { return CpuidBit(1, 2, 22); }},
+    GT_FEATURE("SSE3", "sse3"),
     GT_FEATURE("SSSE3", "ssse3"),   GT_FEATURE("SSE4.1", "sse4.1"),   GT_FEATURE("SSE4.2", "sse4.2"),
     GT_FEATURE("POPCNT", "popcnt"),
 };
