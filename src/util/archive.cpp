@@ -115,7 +115,8 @@ ArchiveReader ArchiveReader::Load(const std::filesystem::path& path, const std::
 }
 
 void ArchiveReader::Raw(void* p, size_t n) {
-  if (pos_ + n > payload_.size()) Fail("model file '{}' is truncated or of another layout", source_);
+  if (n > payload_.size() - pos_) Fail("model file '{}' is truncated or of another layout", source_);
+  if (n == 0) return;  // an empty matrix has no storage: memcpy must not see its null pointer
   std::memcpy(p, payload_.data() + pos_, n);
   pos_ += n;
 }

@@ -97,7 +97,8 @@ TEST(HandLoad, MissingFileNamesTheFile) {
 
 TEST(HandLoad, RandomBytesAreNotGltf) {
   const fs::path p = TempPath("noise.glb");
-  WriteBytes(p, std::string("\x01\x02garbage that is not a model\xff", 32));
+  const char noise[] = "\x01\x02garbage that is not a model\xff";
+  WriteBytes(p, std::string(noise, sizeof noise - 1));
   const std::string msg = LoadError(p);
   EXPECT_NE(msg.find(p.string()), std::string::npos) << msg;
   EXPECT_NE(msg.find("not a"), std::string::npos) << msg;
