@@ -12,7 +12,7 @@ namespace grasptune {
 namespace {
 
 // Bumped whenever the fields below change; older files are refused by name.
-constexpr int64_t kBankFormat = 1;
+constexpr int64_t kBankFormat = 2;  // 2: the inverse model's linear skip path
 constexpr int64_t kMaxModules = 100000;
 
 }  // namespace
@@ -30,6 +30,7 @@ std::string ModuleBank::SaveToBytes() const {
     c.Str("class", m.key.grasp_class);
     c.F64("azimuth_deg", m.key.azimuth_deg);
     c.F64("elevation_deg", m.key.elevation_deg);
+    m.skip.Save(c, "skip");
     m.inverse.Save(c);
     m.forward.Save(c);
     c.Str("selection", SelectionToJson(m.selection).dump());
@@ -69,8 +70,12 @@ ModuleBank ModuleBank::LoadFromBytes(const std::string& bytes, const std::string
     m.key.grasp_class = c.Str("class");
     m.key.azimuth_deg = c.F64("azimuth_deg");
     m.key.elevation_deg = c.F64("elevation_deg");
+    m.skip.Load(c, "skip");
     m.inverse = Mdn::Load(c);
     m.forward = Mlp::Load(c);
+    if (!m.skip.empty() && (m.skip.inputs() != m.inverse.inputs() || m.skip.outputs() != m.inverse.outputs()))
+      Fail("model file '{}': module {} has a {}x{} skip path for a {} -> {} MDN", source, m.key.Label(),
+           m.skip.inputs(), m.skip.outputs(), m.inverse.inputs(), m.inverse.outputs());
     try {
       m.selection = SelectionFromJson(nlohmann::json::parse(c.Str("selection")), c.source());
     } catch (const nlohmann::json::parse_error& e) {

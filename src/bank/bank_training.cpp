@@ -77,7 +77,22 @@ nlohmann::json BankTrainOptions::ToJson() const {
   };
   return {{"mdn_hidden", mdn_hidden}, {"mdn_kernels", mdn_kernels}, {"mlp_hidden", mlp_hidden},
           {"mdn", train(mdn)},        {"mlp", train(mlp)},          {"seed", seed},
-          {"select_mdn_by_estimate", select_mdn_by_estimate}};
+          {"select_mdn_by_estimate", select_mdn_by_estimate}, {"mdn_skip", SkipPathToString(mdn_skip)}};
+}
+
+std::string SkipPathToString(SkipPath p) {
+  switch (p) {
+    case SkipPath::kNone: return "none";
+    case SkipPath::kModule: return "module";
+    case SkipPath::kShared: return "shared";
+  }
+  return "?";
+}
+
+SkipPath SkipPathFromString(const std::string& s) {
+  for (SkipPath p : {SkipPath::kNone, SkipPath::kModule, SkipPath::kShared})
+    if (SkipPathToString(p) == s) return p;
+  Fail("unknown skip path '{}' (known: none, module, shared)", s);
 }
 
 std::string BankTrainSummary::BriefReport() const {
@@ -88,9 +103,13 @@ std::string ModuleReport(const Module& m) {
   const auto& s = m.selection;
   const GridResult& a = s.mdn_grid.at(s.mdn_choice);
   const GridResult& b = s.mlp_grid.at(s.mlp_choice);
-  return fmt::format("{}: MDN H={} K={} (val score {:.4g}, {} it, {}), forward L={} (val MSE {:.4g}, {} it), "
+  const std::string skip =
+      m.skip.empty() ? std::string()
+                     : fmt::format("skip ridge (lambda {:g} x trace/D, val MSE {:.4g}) + ", m.skip.factor,
+                                   m.skip.validation_mse);
+  return fmt::format("{}: {}MDN H={} K={} (val score {:.4g}, {} it, {}), forward L={} (val MSE {:.4g}, {} it), "
                      "{} train / {} val frames",
-                     m.key.Label(), a.hidden, a.kernels, a.validation_score, a.iterations,
+                     m.key.Label(), skip, a.hidden, a.kernels, a.validation_score, a.iterations,
                      TerminationToString(s.mdn_summary.termination), b.hidden, b.validation_score, b.iterations,
                      s.train_frames, s.validation_frames);
 }
@@ -118,19 +137,22 @@ double MdnEstimateMse(const Mdn& m, const Eigen::MatrixXd& x, const Eigen::Matri
   return (m.PredictMostProbable(x) - t).rowwise().squaredNorm().mean();
 }
 
-JobResult RunJob(const Job& job, const ModuleData& d, const BankTrainOptions& options) {
+// d: the module's data; residual: its MDN targets (t, or t - skip(x)).
+JobResult RunJob(const Job& job, const ModuleData& d, const ModuleData& residual, const BankTrainOptions& options) {
   JobResult r;
   const std::string label = fmt::format("{}:{}:H{}:K{}", d.key.Label(), job.mdn ? "mdn" : "mlp", job.hidden, job.kernels);
   if (job.mdn) {
     TrainOptions t = options.mdn;
     t.seed = DeriveSeed(options.seed, label);
     r.mdn = Mdn(int(d.x_train.cols()), job.hidden, job.kernels, kNumAngles);
-    r.summary = TrainMdn(r.mdn, d.x_train, d.t_train, d.x_val, d.t_val, t);
+    r.summary = TrainMdn(r.mdn, d.x_train, residual.t_train, d.x_val, residual.t_val, t);
     // The paper keeps the highest validation likelihood; with the width floor
     // the likelihood ranks grid points by how well their widths fit, not by
     // their estimates, so by default the estimate's error ranks them.
-    r.score = options.select_mdn_by_estimate ? Finite(MdnEstimateMse(r.mdn, d.x_val, d.t_val))
-                                             : Finite(r.mdn.MeanNegLogLikelihood(d.x_val, d.t_val));
+    // On residuals both scores equal those of the whole inverse model: the
+    // skip path only shifts every kernel's mean by the same skip(x).
+    r.score = options.select_mdn_by_estimate ? Finite(MdnEstimateMse(r.mdn, d.x_val, residual.t_val))
+                                             : Finite(r.mdn.MeanNegLogLikelihood(d.x_val, residual.t_val));
   } else {
     TrainOptions t = options.mlp;
     t.seed = DeriveSeed(options.seed, label);
@@ -139,6 +161,46 @@ JobResult RunJob(const Job& job, const ModuleData& d, const BankTrainOptions& op
     r.score = Finite(MlpMeanSquaredError(r.mlp, d.t_val, d.x_val));
   }
   return r;
+}
+
+Eigen::MatrixXd StackRows(const std::vector<ModuleData>& data, Eigen::MatrixXd ModuleData::*field) {
+  long n = 0;
+  for (const auto& d : data) n += (d.*field).rows();
+  Eigen::MatrixXd out(n, (data.front().*field).cols());
+  long r = 0;
+  for (const auto& d : data) {
+    out.middleRows(r, (d.*field).rows()) = d.*field;
+    r += (d.*field).rows();
+  }
+  return out;
+}
+
+// One skip path per module (empty maps for SkipPath::kNone).
+std::vector<LinearMap> FitSkipPaths(const std::vector<ModuleData>& data, SkipPath path) {
+  std::vector<LinearMap> skips(data.size());
+  if (path == SkipPath::kNone) return skips;
+  LinearMap shared;
+  if (path == SkipPath::kShared) {
+    try {
+      shared = FitRidge(StackRows(data, &ModuleData::x_train), StackRows(data, &ModuleData::t_train),
+                        StackRows(data, &ModuleData::x_val), StackRows(data, &ModuleData::t_val));
+    } catch (const Error& e) {
+      Fail("bank training: shared skip path: {}", e.what());
+    }
+  }
+  // The module's correction may be anything from a free fit (0) to none at
+  // all (infinity: the shared map with the module's mean).
+  static const std::vector<double> correction{0, 1e-4, 1e-3, 1e-2, 1e-1, 1, 10, 100, 1e3, 1e4, INFINITY};
+  for (size_t m = 0; m < data.size(); ++m) {
+    const ModuleData& d = data[m];
+    try {
+      skips[m] = path == SkipPath::kShared ? FitRidgeTowards(shared, d.x_train, d.t_train, d.x_val, d.t_val, correction)
+                                           : FitRidge(d.x_train, d.t_train, d.x_val, d.t_val);
+    } catch (const Error& e) {
+      Fail("bank training: module {} skip path: {}", d.key.Label(), e.what());
+    }
+  }
+  return skips;
 }
 
 }  // namespace
@@ -153,6 +215,21 @@ std::vector<Module> TrainModules(const std::vector<ModuleData>& data, const Bank
     if (d.x_val.rows() == 0) Fail("bank training: module {} has no validation frames", d.key.Label());
   }
   Stopwatch clock;
+  // The skip paths first (ridge fits), then the MDNs' targets.
+  const std::vector<LinearMap> skips = FitSkipPaths(data, options.mdn_skip);
+  std::vector<ModuleData> residuals;
+  residuals.reserve(data.size());
+  for (size_t m = 0; m < data.size(); ++m) {
+    ModuleData r;
+    r.key = data[m].key;
+    r.t_train = data[m].t_train;
+    r.t_val = data[m].t_val;
+    if (!skips[m].empty()) {
+      r.t_train -= skips[m].Apply(data[m].x_train);
+      r.t_val -= skips[m].Apply(data[m].x_val);
+    }
+    residuals.push_back(std::move(r));
+  }
   std::vector<Job> jobs;
   for (int m = 0; m < int(data.size()); ++m) {
     for (int h : options.mdn_hidden)
@@ -166,7 +243,7 @@ std::vector<Module> TrainModules(const std::vector<ModuleData>& data, const Bank
   // simple; the result does not depend on it either way.
   ParallelFor(long(jobs.size()), options.threads, [&](long j) {
     try {
-      results[j] = RunJob(jobs[j], data[jobs[j].module], options);
+      results[j] = RunJob(jobs[j], data[jobs[j].module], residuals[jobs[j].module], options);
     } catch (const std::exception& e) {
       Fail("bank training: {}", e.what());
     }
@@ -178,6 +255,7 @@ std::vector<Module> TrainModules(const std::vector<ModuleData>& data, const Bank
   std::vector<Module> modules(data.size());
   for (size_t m = 0; m < data.size(); ++m) {
     modules[m].key = data[m].key;
+    modules[m].skip = skips[m];
     modules[m].selection.train_frames = int(data[m].x_train.rows());
     modules[m].selection.validation_frames = int(data[m].x_val.rows());
   }

@@ -25,6 +25,10 @@ struct ModuleData {
   Eigen::MatrixXd x_train, t_train, x_val, t_val;
 };
 
+enum class SkipPath { kNone, kModule, kShared };
+std::string SkipPathToString(SkipPath p);  // "none", "module", "shared"
+SkipPath SkipPathFromString(const std::string& s);  // throws Error naming the known values
+
 struct BankTrainOptions {
   std::vector<int> mdn_hidden{5, 7, 9};
   std::vector<int> mdn_kernels{3, 4, 5, 6, 7, 8, 9, 10};
@@ -34,6 +38,13 @@ struct BankTrainOptions {
   // Keep the MDN grid point with the lowest validation error of its estimate
   // (true) or, as the paper, the highest validation likelihood (false).
   bool select_mdn_by_estimate = true;
+  // The inverse models' linear skip path (the MDN is trained on what it
+  // leaves, t - skip(x)): kShared, a ridge map on the pooled training frames
+  // of all modules, then per module the same map corrected by a ridge fit on
+  // the module's own frames, shrunk towards the shared one (both penalties
+  // chosen on validation frames); kModule, a ridge map on the module's frames
+  // alone; kNone, the paper's MDN alone.
+  SkipPath mdn_skip = SkipPath::kShared;
   uint64_t seed = 1;
   int threads = 0;  // 0: OpenMP's default
   BankTrainOptions();

@@ -99,6 +99,16 @@ CompiledModule::CompiledModule(const Module& m) {
     auto b = bm_.segment(k * kNumAngles, kNumAngles);
     b = (b.array() * ts.array() + tm.array()).matrix();
   }
+  // The linear skip path t += (x - x_mean) W + t_mean: W as is, its offset
+  // folded into every kernel's mean bias.
+  if (!m.skip.empty()) {
+    if (m.skip.inputs() != dims_ || m.skip.outputs() != kNumAngles)
+      Fail("module {}: skip path is {} -> {}, expected {} -> {}", name, m.skip.inputs(), m.skip.outputs(), dims_,
+           kNumAngles);
+    skip_ = m.skip.w.cast<float>();
+    const Eigen::RowVectorXf offset = (m.skip.t_mean - m.skip.x_mean * m.skip.w).cast<float>();
+    for (int k = 0; k < kernels_; ++k) bm_.segment(k * kNumAngles, kNumAngles) += offset;
+  }
 
   // Forward model: fold the pose standardisation into layer 1 and the feature
   // de-standardisation into layer 2.
@@ -141,6 +151,11 @@ void CompiledModule::Evaluate(const float* features, int n, float* poses, int po
       const float hu = h[u];
       const float* wu = wm_.data() + size_t(u) * wm_.cols() + c0;
       for (int a = 0; a < kNumAngles; ++a) t[a] = std::fma(hu, wu[a], t[a]);
+    }
+    for (int d = 0; d < int(skip_.rows()); ++d) {
+      const float xd = x[d];
+      const float* sd = skip_.data() + size_t(d) * kNumAngles;
+      for (int a = 0; a < kNumAngles; ++a) t[a] = std::fma(xd, sd[a], t[a]);
     }
     DenseRow(t, kNumAngles, f1_, c1_, fh);
     TanhRow(fh, forward_hidden_);

@@ -12,6 +12,12 @@ std::string ModuleKey::Label() const {
   return s;
 }
 
+Eigen::MatrixXd ModuleCandidates(const Module& m, const Eigen::MatrixXd& x) {
+  Eigen::MatrixXd t = m.inverse.PredictMostProbable(x);
+  if (!m.skip.empty()) t += m.skip.Apply(x);
+  return t;
+}
+
 bool ModuleKey::operator==(const ModuleKey& o) const {
   return grasp_class == o.grasp_class && std::abs(azimuth_deg - o.azimuth_deg) < 1e-6 &&
          std::abs(elevation_deg - o.elevation_deg) < 1e-6;

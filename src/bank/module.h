@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "nn/linear_map.h"
 #include "nn/mdn.h"
 #include "nn/mlp.h"
 
@@ -39,9 +40,17 @@ struct ModuleSelection {
 
 struct Module {
   ModuleKey key;
-  Mdn inverse;  // features (D) -> joint angles (16)
+  // The inverse model: features (D) -> joint angles (16). Its kernel means are
+  // skip(x) + the MDN's means when `skip` is fitted (a linear skip-layer path,
+  // the MDN then models the residual t - skip(x)); the MDN's alone otherwise.
+  LinearMap skip;
+  Mdn inverse;
   Mlp forward;  // joint angles (16) -> features (D)
   ModuleSelection selection;
 };
+
+// The module's candidate poses (N x 16, degrees) for raw features x (N x D):
+// the mean of the most probable kernel of the inverse model.
+Eigen::MatrixXd ModuleCandidates(const Module& m, const Eigen::MatrixXd& x);
 
 }  // namespace grasptune

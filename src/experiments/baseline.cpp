@@ -50,7 +50,7 @@ BankCandidates ComputeCandidates(const ModuleBank& bank, const Eigen::MatrixXd& 
   c.errors.resize(x.rows(), bank.num_modules());
   for (int j = 0; j < bank.num_modules(); ++j) {
     const Module& m = bank.modules()[j];
-    Eigen::MatrixXd pose = m.inverse.PredictMostProbable(x);
+    Eigen::MatrixXd pose = ModuleCandidates(m, x);
     c.errors.col(j) = (m.forward.Predict(pose) - x).rowwise().squaredNorm();
     c.candidates.push_back(std::move(pose));
   }

@@ -36,7 +36,7 @@ class Oracle : public Baseline {
       if (rows.empty()) continue;
       Eigen::MatrixXd x(long(rows.size()), test.x.cols());
       for (size_t r = 0; r < rows.size(); ++r) x.row(long(r)) = test.x.row(rows[r]);
-      const Eigen::MatrixXd pose = bank_->modules()[j].inverse.PredictMostProbable(x);
+      const Eigen::MatrixXd pose = ModuleCandidates(bank_->modules()[j], x);
       for (size_t r = 0; r < rows.size(); ++r) out.angles.row(rows[r]) = pose.row(long(r));
     }
     return out;

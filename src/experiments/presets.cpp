@@ -24,6 +24,10 @@ const std::vector<PaperDeparture>& PaperDepartures() {
        [](BankTrainOptions& o) { o.mdn.validate_estimate = plain.validate_estimate; }},
       {"mdn-shared-input-scale", "one scale for all 30 MDN inputs (their relative variances kept)",
        "each input standardised on its own", [](BankTrainOptions& o) { o.mdn.shared_input_scale = plain.shared_input_scale; }},
+      {"mdn-linear-skip",
+       "inverse model with a linear skip path: a ridge map on the pooled training frames, corrected per module by "
+       "a ridge fit shrunk towards it; the MDN models what it leaves",
+       "the MDN alone", [](BankTrainOptions& o) { o.mdn_skip = SkipPath::kNone; }},
       {"mdn-sigma-floor", "kernel widths floored at 0.3 (standardised target units)",
        "no floor beyond numerical safety (1e-3)", [](BankTrainOptions& o) { o.mdn.sigma_floor = plain.sigma_floor; }},
   };

@@ -50,6 +50,37 @@ TEST(CompiledModule, MatchesReferenceNetworks) {
   }
 }
 
+TEST(CompiledModule, LinearSkipPathMatchesModuleCandidates) {
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> g(0, 1);
+  const int d = 30, n = 40;
+  Module m = RandomModule(d, 7, 4, 5, rng);
+  m.skip.x_mean = Eigen::RowVectorXd::NullaryExpr(d, [&] { return 3 + g(rng); });
+  m.skip.t_mean = Eigen::RowVectorXd::NullaryExpr(kNumAngles, [&] { return 30 * g(rng); });
+  m.skip.w = Eigen::MatrixXd::NullaryExpr(d, kNumAngles, [&] { return 5 * g(rng); });
+  CompiledModule c(m);
+  Eigen::MatrixXd x = Eigen::MatrixXd::NullaryExpr(n, d, [&] { return 3 + 2 * g(rng); });
+  RowMatrixF xf = x.cast<float>();
+  RowMatrixF poses(n, kNumAngles);
+  std::vector<float> err(n);
+  ModuleScratch s;
+  c.Evaluate(xf.data(), n, poses.data(), kNumAngles, err.data(), 1, s);
+  const Eigen::MatrixXd xr = xf.cast<double>();
+  const Eigen::MatrixXd t = ModuleCandidates(m, xr);
+  const Eigen::MatrixXd mdn_only = m.inverse.PredictMostProbable(xr);
+  ASSERT_GT((t - mdn_only).norm(), 10.0);  // the skip path changes the candidates
+  const Eigen::MatrixXd back = m.forward.Predict(t);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < kNumAngles; ++j) EXPECT_NEAR(poses(i, j), t(i, j), 1e-3 * (1 + std::abs(t(i, j)))) << i;
+    const double e = (xr.row(i) - back.row(i)).squaredNorm();
+    EXPECT_NEAR(err[i], e, 1e-3 * (1 + e)) << i;
+  }
+  m.skip.w.resize(d - 1, kNumAngles);  // a skip path for other features
+  m.skip.w.setZero();
+  m.skip.x_mean.setZero(d - 1);
+  EXPECT_THROW(CompiledModule{m}, Error);
+}
+
 TEST(CompiledModule, RejectsMismatchedNetworks) {
   std::mt19937_64 rng(1);
   Module m = RandomModule(30, 5, 3, 5, rng);

@@ -209,6 +209,11 @@ TEST_F(BankTest, SaveLoadRoundTripGivesIdenticalEstimates) {
   EXPECT_EQ(loaded.info()["note"], "synthetic");
   EXPECT_EQ(loaded.modules()[0].selection.mdn_grid.size(), 4u);
   EXPECT_EQ(loaded.modules()[0].selection.mdn_choice, bank.modules()[0].selection.mdn_choice);
+  for (int m = 0; m < 2; ++m) {  // the default training fits a skip path
+    ASSERT_FALSE(bank.modules()[m].skip.empty());
+    EXPECT_EQ(loaded.modules()[m].skip.w, bank.modules()[m].skip.w);
+    EXPECT_EQ(loaded.modules()[m].skip.t_mean, bank.modules()[m].skip.t_mean);
+  }
   Estimates a = bank.Estimate(test.images.data(), test.cls.size());
   Estimates b = loaded.Estimate(test.images.data(), test.cls.size());
   EXPECT_EQ(a.angles, b.angles);
@@ -271,6 +276,81 @@ TEST(BankTraining, BadInput) {
   o.mdn_kernels.clear();
   std::string why;
   EXPECT_FALSE(o.IsValid(&why));
+}
+
+}  // namespace
+}  // namespace grasptune
+
+namespace grasptune {
+namespace {
+
+// Poses linear in the features (plus 0.1 degree noise): the skip path alone
+// explains them, so the module's candidates must be near exact with it and
+// clearly worse with the MDN alone under the same budget.
+TEST(BankTraining, LinearSkipPathCapturesALinearMapping) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g(0, 1);
+  const Eigen::MatrixXd a = Eigen::MatrixXd::NullaryExpr(5, kNumAngles, [&] { return 10 * g(rng); });
+  auto make = [&](int n, Eigen::MatrixXd* x, Eigen::MatrixXd* t) {
+    *x = Eigen::MatrixXd::NullaryExpr(n, 5, [&] { return g(rng); });
+    *t = ((*x) * a).array() + 40;
+    *t += Eigen::MatrixXd::NullaryExpr(n, kNumAngles, [&] { return 0.1 * g(rng); });
+  };
+  std::vector<ModuleData> data(1);
+  data[0].key = {"PG", 0, 0};
+  make(200, &data[0].x_train, &data[0].t_train);
+  make(100, &data[0].x_val, &data[0].t_val);
+  Eigen::MatrixXd x_test, t_test;
+  make(100, &x_test, &t_test);
+  BankTrainOptions o = SmallGrid();
+  o.mdn.optimizer_options.max_iterations = 30;
+  auto mse = [&](const Module& m) { return (ModuleCandidates(m, x_test) - t_test).rowwise().squaredNorm().mean(); };
+  o.mdn_skip = SkipPath::kNone;
+  const Module without = TrainModules(data, o).front();
+  EXPECT_TRUE(without.skip.empty());
+  const double variance = (t_test.rowwise() - t_test.colwise().mean()).rowwise().squaredNorm().mean();
+  for (SkipPath path : {SkipPath::kModule, SkipPath::kShared}) {
+    o.mdn_skip = path;
+    const Module with = TrainModules(data, o).front();
+    ASSERT_FALSE(with.skip.empty());
+    EXPECT_LT(mse(with), 1e-3 * variance) << SkipPathToString(path);
+    EXPECT_GT(mse(without), 10 * mse(with)) << SkipPathToString(path);
+  }
+  EXPECT_EQ(SkipPathFromString("shared"), SkipPath::kShared);
+  EXPECT_THROW(SkipPathFromString("pooled"), Error);
+}
+
+// Two modules sharing one noisy linear mapping, the second with only 7
+// training frames: the shared skip path lends it the first module's frames.
+TEST(BankTraining, SharedSkipPathHelpsAModuleWithFewFrames) {
+  std::mt19937_64 rng(12);
+  std::normal_distribution<double> g(0, 1);
+  const Eigen::MatrixXd a = Eigen::MatrixXd::NullaryExpr(5, kNumAngles, [&] { return 10 * g(rng); });
+  auto make = [&](int n, Eigen::MatrixXd* x, Eigen::MatrixXd* t) {
+    *x = Eigen::MatrixXd::NullaryExpr(n, 5, [&] { return g(rng); });
+    *t = ((*x) * a).array() + 40;
+    *t += Eigen::MatrixXd::NullaryExpr(n, kNumAngles, [&] { return 5 * g(rng); });
+  };
+  std::vector<ModuleData> data(2);
+  data[0].key = {"PG", 0, 0};
+  data[1].key = {"WH", 0, 0};
+  make(300, &data[0].x_train, &data[0].t_train);
+  make(100, &data[0].x_val, &data[0].t_val);
+  make(7, &data[1].x_train, &data[1].t_train);
+  make(100, &data[1].x_val, &data[1].t_val);
+  Eigen::MatrixXd x_test, t_test;
+  make(200, &x_test, &t_test);
+  BankTrainOptions o = SmallGrid();
+  o.mdn.optimizer_options.max_iterations = 10;
+  auto skip_mse = [&](SkipPath path) {
+    o.mdn_skip = path;
+    const Module m = TrainModules(data, o)[1];
+    return (m.skip.Apply(x_test) - t_test).rowwise().squaredNorm().mean();
+  };
+  const double noise = 25.0 * kNumAngles;  // the error of the true map
+  const double shared = skip_mse(SkipPath::kShared), own = skip_mse(SkipPath::kModule);
+  EXPECT_LT(shared, 1.2 * noise);
+  EXPECT_GT(own, 1.5 * shared);
 }
 
 }  // namespace
