@@ -5,6 +5,7 @@
 // results.json, one predictions CSV per run and report.md.
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -34,7 +35,7 @@ namespace {
 
 struct ReproduceArgs {
   std::string out = "out", cache = "cache", hand;
-  std::string datasets, methods, presets = "best,paper", views, split = "5/5/10";
+  std::string datasets, methods, presets = "best,paper", views, split = "5/5/10", experiments;
   uint64_t seed = 1;
   int threads = 0, repeats = 5, actions = 0, frames = 0, components = 30;
   std::string features = "pca";
@@ -141,17 +142,27 @@ void RunReproduce(const ReproduceArgs& a) {
   // disagrees with its CSV files (the new one is written, whole, at the end).
   std::filesystem::remove(std::filesystem::path(a.out) / "results.json");
 
+  const std::vector<std::string> wanted = SplitList(a.experiments);
+  for (const auto& w : wanted)
+    if (w != "DA-TEST" && w != "DV-TEST-1" && w != "DV-TEST-2")
+      Fail("--experiments: unknown experiment '{}' (known: DA-TEST, DV-TEST-1, DV-TEST-2)", w);
   std::vector<ReproduceDataset> datasets;
   for (size_t i = 0; i < names.size(); ++i) {
     datasets.push_back(LoadDataset(names[i], generate[i], a));
-    std::printf("reproduce: data set %s: %s\n", names[i].c_str(), datasets.back().note.c_str());
+    ReproduceDataset& d = datasets.back();
+    for (auto& spec : ExperimentsForViews(d.views, d.classes))
+      if (wanted.empty() || std::find(wanted.begin(), wanted.end(), spec.name) != wanted.end())
+        d.experiments.push_back(std::move(spec));
+    if (d.experiments.empty())
+      Fail("--experiments: none of {} can run on data set '{}'", a.experiments, d.name);
+    std::printf("reproduce: data set %s: %s\n", names[i].c_str(), d.note.c_str());
   }
   long total_steps = 0, step = 0;
-  for (const auto& d : datasets) total_steps += long(ExperimentsForViews(d.views, d.classes).size()) * a.repeats;
+  for (const auto& d : datasets) total_steps += long(d.experiments.size()) * a.repeats;
 
   std::vector<ReproduceEntry> entries;
   for (const auto& d : datasets) {
-    for (const auto& spec : ExperimentsForViews(d.views, d.classes)) {
+    for (const auto& spec : d.experiments) {
       std::vector<size_t> first(options.methods.size());
       for (size_t m = 0; m < options.methods.size(); ++m) {
         first[m] = entries.size();
@@ -191,7 +202,7 @@ void RunReproduce(const ReproduceArgs& a) {
   const double seconds = clock.Seconds();
 
   for (const auto& d : datasets)
-    for (const auto& spec : ExperimentsForViews(d.views, d.classes))
+    for (const auto& spec : d.experiments)
       std::printf("\n%s", FormatSummaryTable(entries, d.name, spec.name).c_str());
 
   ReportContext ctx{a.out, a.hand, seconds, a.seed, a.quick, a.repeats, a.features, a.components};
@@ -276,7 +287,11 @@ void AddReproduceCommand(CLI::App& app) {
   cmd->add_option("--datasets", a->datasets, "Comma list of named data sets (default: all: paper, varied)");
   cmd->add_option("--methods", a->methods,
                   "Comma list of methods (default: all: action-tuned, soft, oracle, global-mdn, ridge, knn, mean-pose)");
-  cmd->add_option("--preset", a->presets, "Comma list of presets of action-tuned (best, paper)")->capture_default_str();
+  cmd->add_option("--preset", a->presets,
+                  "Comma list of presets of action-tuned (best, paper, or no-<departure>: best with that one "
+                  "departure from the paper switched off, for an ablation)")
+      ->capture_default_str();
+  cmd->add_option("--experiments", a->experiments, "Comma list of experiments (default: all: DA-TEST, DV-TEST-1, DV-TEST-2)");
   cmd->add_option("--split", a->split, "Actions per class for training/validation/test")->capture_default_str();
   cmd->add_option("--views", a->views, "Data set view azimuths instead of the preset's (start:step:stop or a list)");
   cmd->add_option("--actions", a->actions, "Actions per class instead of the preset's (small runs, tests)");

@@ -200,7 +200,7 @@ std::vector<std::string> WriteReport(const ReportContext& ctx, const std::vector
     RenderOptions ro;
     ro.width = d.data.width;
     ro.height = d.data.height;
-    for (const auto& spec : ExperimentsForViews(d.views, d.classes)) {
+    for (const auto& spec : d.experiments) {
       const PaperTable* t = FindPaperTable(spec.name);
       md += fmt::format("## {} on `{}`{}\n\n", spec.name, d.name, t ? " (paper " + t->caption + ")" : "");
       md += fmt::format("Modules at views {}; test views {}.\n\n", fmt::join(spec.module_views, ", "),

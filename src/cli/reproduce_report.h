@@ -21,6 +21,7 @@ struct ReproduceDataset {
   nlohmann::json options;  // the generator options
   std::vector<double> views;
   std::vector<std::string> classes;
+  std::vector<ExperimentSpec> experiments;  // the experiments run on it
   Dataset data;
 };
 

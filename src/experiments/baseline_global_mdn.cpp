@@ -1,20 +1,14 @@
-// global-mdn: one MDN on the pooled training frames of every module, trained
-// over the bank's MDN grid (hidden units x kernels) with the bank's MDN
-// training options and selection rule: the architecture without action
-// tuning. Grid points train in parallel, each with a seed derived from (seed,
-// grid point), and the selection is made after all finish (strictly better
-// wins, so the first grid point wins ties): the same result whatever the
-// thread count.
-#include <cmath>
-#include <limits>
-
+// global-mdn: one inverse model on the pooled training frames of every
+// module, trained by the bank's own TrainModules over the bank's MDN grid
+// with the bank's training options (skip path included) and selection rule:
+// the architecture without action tuning. The same result whatever the
+// thread count, as the bank's.
 #include <fmt/format.h>
 
+#include "bank/bank_training.h"
 #include "bank/seeds.h"
 #include "experiments/baseline.h"
-#include "hand/angles.h"
 #include "util/error.h"
-#include "util/parallel.h"
 
 namespace grasptune {
 namespace {
@@ -25,42 +19,34 @@ class GlobalMdn : public Baseline {
   void Fit(const BaselineFitData& d) override {
     if (!d.train) Fail("global-mdn: no training options");
     if (d.x_train.rows() == 0 || d.x_val.rows() == 0) Fail("global-mdn: needs training and validation frames");
-    const BankTrainOptions& o = *d.train;
-    struct Point {
-      int hidden, kernels;
-    };
-    std::vector<Point> grid;
-    for (int h : o.mdn_hidden)
-      for (int k : o.mdn_kernels) grid.push_back({h, k});
-    std::vector<Mdn> nets(grid.size());
-    std::vector<double> score(grid.size(), std::numeric_limits<double>::infinity());
-    ParallelFor(long(grid.size()), d.threads, [&](long g) {
-      TrainOptions t = o.mdn;
-      t.seed = DeriveSeed(d.seed, fmt::format("global-mdn:H{}:K{}", grid[g].hidden, grid[g].kernels));
-      Mdn m(int(d.x_train.cols()), grid[g].hidden, grid[g].kernels, kNumAngles);
-      TrainMdn(m, d.x_train, d.t_train, d.x_val, d.t_val, t);
-      const double s = o.select_mdn_by_estimate ? MeanSquaredError(m.PredictMostProbable(d.x_val), d.t_val)
-                                                : m.MeanNegLogLikelihood(d.x_val, d.t_val);
-      score[g] = std::isfinite(s) ? s : std::numeric_limits<double>::infinity();
-      nets[g] = std::move(m);
-    });
-    int best = -1;
-    for (int g = 0; g < int(grid.size()); ++g)
-      if (std::isfinite(score[g]) && (best < 0 || score[g] < score[best])) best = g;
-    if (best < 0) Fail("global-mdn: every grid point diverged");
-    mdn_ = std::move(nets[best]);
-    describe_ = fmt::format("H={} K={} of {} grid points (validation {} {:.4g})", grid[best].hidden,
-                            grid[best].kernels, grid.size(), o.select_mdn_by_estimate ? "MSE" : "NLL", score[best]);
+    // One module on the pooled frames, trained as the bank trains its modules;
+    // its forward model is not used, so one grid point of it is enough.
+    BankTrainOptions o = *d.train;
+    o.mlp_hidden = {o.mlp_hidden.front()};
+    o.seed = DeriveSeed(d.seed, "global-mdn");
+    o.threads = d.threads;
+    std::vector<ModuleData> pooled(1);
+    pooled[0].key = {"pooled", 0, 0};
+    pooled[0].x_train = d.x_train;
+    pooled[0].t_train = d.t_train;
+    pooled[0].x_val = d.x_val;
+    pooled[0].t_val = d.t_val;
+    module_ = std::move(TrainModules(pooled, o).front());
+    const ModuleSelection& s = module_.selection;
+    const GridResult& g = s.mdn_grid.at(size_t(s.mdn_choice));
+    describe_ = fmt::format("{}MDN H={} K={} of {} grid points (validation {} {:.4g})",
+                            module_.skip.empty() ? "" : "skip ridge + ", g.hidden, g.kernels, s.mdn_grid.size(),
+                            o.select_mdn_by_estimate ? "MSE" : "NLL", g.validation_score);
   }
   BaselineOutput Predict(const BaselineTestData& test) const override {
     BaselineOutput out;
-    out.angles = mdn_.PredictMostProbable(test.x);
+    out.angles = ModuleCandidates(module_, test.x);
     return out;
   }
   std::string Describe() const override { return describe_; }
 
  private:
-  Mdn mdn_;
+  Module module_;
   std::string describe_;
 };
 

@@ -35,7 +35,11 @@ const std::vector<PaperDeparture>& PaperDepartures() {
 }
 
 const std::vector<std::string>& BankPresetNames() {
-  static const std::vector<std::string> names{"best", "paper"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n{"best", "paper"};
+    for (const auto& d : PaperDepartures()) n.push_back("no-" + d.name);
+    return n;
+  }();
   return names;
 }
 
@@ -46,6 +50,11 @@ BankTrainOptions BankPreset(const std::string& name) {
     for (const auto& d : PaperDepartures()) d.revert(o);
     return o;
   }
+  for (const auto& d : PaperDepartures())
+    if (name == "no-" + d.name) {
+      d.revert(o);
+      return o;
+    }
   Fail("unknown preset '{}' (known: {})", name, fmt::join(BankPresetNames(), ", "));
 }
 

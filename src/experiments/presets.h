@@ -2,6 +2,7 @@
 // Named configurations of the action-tuned bank's training:
 //   best   grasptune's defaults (BankTrainOptions())
 //   paper  the paper's exact configuration: every departure below switched off
+//   no-<departure>  best with that one departure switched off (the ablation)
 // The departures of `best` from the paper, each one named, so the report and
 // README can list them and an ablation can switch them off one at a time.
 #include <string>
@@ -19,7 +20,7 @@ struct PaperDeparture {
 };
 
 const std::vector<PaperDeparture>& PaperDepartures();
-const std::vector<std::string>& BankPresetNames();  // {"best", "paper"}
+const std::vector<std::string>& BankPresetNames();  // {"best", "paper", "no-<departure>"...}
 // Throws Error naming the known presets when `name` is unknown.
 BankTrainOptions BankPreset(const std::string& name);
 

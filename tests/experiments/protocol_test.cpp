@@ -191,6 +191,8 @@ TEST(Presets, PaperSwitchesOffEveryDeparture) {
   EXPECT_FALSE(paper.mdn.validate_estimate);
   EXPECT_FALSE(paper.mdn.shared_input_scale);
   EXPECT_EQ(paper.mdn.sigma_floor, TrainOptions{}.sigma_floor);
+  EXPECT_EQ(best.mdn_skip, SkipPath::kShared);
+  EXPECT_EQ(paper.mdn_skip, SkipPath::kNone);
   // The grid is the paper's in both.
   EXPECT_EQ(paper.mdn_hidden, best.mdn_hidden);
   EXPECT_EQ(paper.mdn_kernels, best.mdn_kernels);
@@ -201,6 +203,21 @@ TEST(Presets, PaperSwitchesOffEveryDeparture) {
     EXPECT_NE(o.ToJson(), best.ToJson()) << d.name;
   }
   EXPECT_THROW(BankPreset("fancy"), Error);
+}
+
+TEST(Presets, AblationPresetsSwitchOffOneDepartureEach) {
+  const BankTrainOptions best = BankPreset("best");
+  const auto& names = BankPresetNames();
+  for (const auto& d : PaperDepartures()) {
+    const std::string name = "no-" + d.name;
+    ASSERT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
+    BankTrainOptions expected = best;
+    d.revert(expected);
+    EXPECT_EQ(BankPreset(name).ToJson(), expected.ToJson()) << name;
+    EXPECT_NE(BankPreset(name).ToJson(), best.ToJson()) << name;
+  }
+  EXPECT_EQ(BankPreset("no-mdn-linear-skip").mdn_skip, SkipPath::kNone);
+  EXPECT_THROW(BankPreset("no-such-departure"), Error);
 }
 
 }  // namespace
