@@ -2,6 +2,7 @@
 #   make test       set up, configure, build, run every test (CTest)
 #   make reproduce  set up, build, run the main job (grasptune reproduce)
 #   make bench      set up, build, run the benchmarks
+#   make ablation   each departure of preset best from the paper switched off alone, on `paper`
 #   make test-sanitize  the suite under ASan+UBSan, the threaded tests under TSan
 #   make fuzz [FUZZ_SECONDS=N]  every libFuzzer harness in fuzz/ for N s each
 BUILD ?= build
@@ -12,7 +13,7 @@ FUZZ_SECONDS ?= 60
 # The tests that run threads (generator, bank training, estimation, PCA).
 TSAN_TESTS ?= Generator|Bank|Estimate|Thread|Parallel|Concurrent|Pca|Hog
 
-.PHONY: all setup configure build test reproduce bench clean test-sanitize fuzz
+.PHONY: all setup configure build test reproduce bench clean test-sanitize fuzz ablation
 
 all: build
 
@@ -30,6 +31,14 @@ test: build
 
 reproduce: build
 	./$(BUILD)/grasptune reproduce --out $(OUT)
+
+# The ablation of issue 7: action-tuned with preset best, paper, and best with
+# one departure switched off (no-<departure>), on the `paper` data set.
+ABLATION_REPEATS ?= 3
+ablation: build
+	./$(BUILD)/grasptune reproduce --out $(OUT)/ablation --datasets paper --experiments DA-TEST,DV-TEST-1 \
+	  --methods action-tuned --preset ablation --repeats $(ABLATION_REPEATS)
+	/usr/bin/python3 scripts/ablation_table.py $(OUT)/ablation
 
 bench: build
 	./$(BUILD)/grasptune_bench

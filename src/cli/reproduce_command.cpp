@@ -93,7 +93,16 @@ ReproduceDataset LoadDataset(const std::string& name, const GenerateOptions& g, 
 }
 
 std::vector<MethodSpec> ParseMethods(const ReproduceArgs& a) {
-  std::vector<std::string> presets = SplitList(a.presets);
+  std::vector<std::string> presets;
+  for (const auto& p : SplitList(a.presets)) {
+    if (p != "ablation") {
+      presets.push_back(p);
+      continue;
+    }
+    presets.push_back("best");  // best, paper, and best with each departure switched off
+    for (const auto& n : BankPresetNames())
+      if (n != "best") presets.push_back(n);
+  }
   if (presets.empty()) Fail("--preset: no preset given (known: {})", fmt::join(BankPresetNames(), ", "));
   for (const auto& p : presets) BankPreset(p);  // throws on an unknown name
   const std::vector<std::string> names = a.methods.empty() ? MethodNames() : SplitList(a.methods);
@@ -288,8 +297,8 @@ void AddReproduceCommand(CLI::App& app) {
   cmd->add_option("--methods", a->methods,
                   "Comma list of methods (default: all: action-tuned, soft, oracle, global-mdn, ridge, knn, mean-pose)");
   cmd->add_option("--preset", a->presets,
-                  "Comma list of presets of action-tuned (best, paper, or no-<departure>: best with that one "
-                  "departure from the paper switched off, for an ablation)")
+                  "Comma list of presets of action-tuned: best, paper, no-<departure> (best with that one "
+                  "departure from the paper switched off), or ablation (best, paper and every no-<departure>)")
       ->capture_default_str();
   cmd->add_option("--experiments", a->experiments, "Comma list of experiments (default: all: DA-TEST, DV-TEST-1, DV-TEST-2)");
   cmd->add_option("--split", a->split, "Actions per class for training/validation/test")->capture_default_str();
