@@ -5,6 +5,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every object can go into a shared library or the Python module.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -15,6 +17,9 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 # so that a binary and its results do not depend on the machine that built it.
 option(GRASPTUNE_NATIVE "Compile for this machine's CPU (-march=native) instead of the baseline" OFF)
 option(GRASPTUNE_TESTS "Build the tests and benchmarks" ON)
+option(GRASPTUNE_PYTHON "Build the Python module (pybind11, numpy)" ON)
+# Debian's interpreter: it has numpy and pybind11 (a python3 earlier on PATH may not).
+set(GRASPTUNE_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter the module is built for")
 # make test-sanitize: address,undefined for the whole suite; thread for the
 # threaded tests. make fuzz: libFuzzer harnesses (clang) in fuzz/.
 set(GRASPTUNE_SANITIZE "" CACHE STRING "Sanitizers for every object, e.g. address,undefined or thread")
@@ -148,6 +153,10 @@ set_tests_properties(reproduce_small PROPERTIES FIXTURES_REQUIRED reproduce_clea
 add_test(NAME check_results
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/experiments/check_results.py ${GT_REPRODUCE_DIR}/out)
 set_tests_properties(check_results PROPERTIES FIXTURES_REQUIRED reproduce_results TIMEOUT 300)
+
+if(GRASPTUNE_PYTHON)
+  add_subdirectory(python)
+endif()
 
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*_bench.cpp)
 if(bench_srcs AND GRASPTUNE_TESTS)

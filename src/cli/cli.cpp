@@ -92,6 +92,7 @@ int RunCli(int argc, char** argv) {
   AddTrainCommand(app);
   AddEvalCommand(app);
   AddEstimateCommand(app);
+  AddInfoCommand(app);
   AddReproduceCommand(app);
   try {
     app.parse(argc, argv);

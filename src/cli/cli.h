@@ -16,6 +16,7 @@ void AddStatsCommand(CLI::App& app);
 void AddTrainCommand(CLI::App& app);
 void AddEvalCommand(CLI::App& app);
 void AddEstimateCommand(CLI::App& app);
+void AddInfoCommand(CLI::App& app);
 void AddReproduceCommand(CLI::App& app);
 
 // Parses "start:step:stop" (inclusive) or "a,b,c" into values; throws Error

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "bank/module_bank.h"
+#include "bank/uncertainty.h"
 #include "cli/cli.h"
 #include "cli/report_pictures.h"
 #include "dataset/dataset.h"
@@ -20,6 +21,7 @@ struct EstimateArgs {
   std::vector<std::string> inputs;
   double soft = 0;
   int threads = 0, columns = 4;
+  bool mixture = false;
 };
 
 struct Inputs {
@@ -56,6 +58,7 @@ Inputs ReadInputs(const std::vector<std::string>& paths, int want_w, int want_h)
 }
 
 void RunEstimate(const EstimateArgs& a) {
+  if (a.mixture && a.json.empty()) Fail("--mixture: the mixture is written into --json, which is not given");
   for (const auto& [path, what] : {std::pair{a.csv, "CSV output"}, {a.json, "JSON output"}, {a.render, "render output"}})
     if (!path.empty()) CheckWritable(path, what);
   ModuleBank bank = ModuleBank::Load(a.model);
@@ -69,6 +72,8 @@ void RunEstimate(const EstimateArgs& a) {
     options.temperature = a.soft;
   }
   Estimates e = bank.Estimate(in.pixels.data(), in.names.size(), options);
+  const bool want_sd = !a.json.empty();
+  const EstimateUncertainty u = want_sd ? ComputeUncertainty(bank, e, a.mixture) : EstimateUncertainty{};
 
   const auto& names = AngleNames();
   nlohmann::json out = nlohmann::json::array();
@@ -92,12 +97,35 @@ void RunEstimate(const EstimateArgs& a) {
     csv += '\n';
     nlohmann::json errors = nlohmann::json::object();
     for (int m = 0; m < bank.num_modules(); ++m) errors[bank.modules()[m].key.Label()] = e.errors(i, m);
-    out.push_back({{"input", in.names[i]},
-                   {"selected_class", k.grasp_class},
-                   {"selected_view", k.azimuth_deg},
-                   {"selected_elevation", k.elevation_deg},
-                   {"angles", jangles},
-                   {"errors", errors}});
+    nlohmann::json row = {{"input", in.names[i]},
+                          {"selected_class", k.grasp_class},
+                          {"selected_view", k.azimuth_deg},
+                          {"selected_elevation", k.elevation_deg},
+                          {"angles", jangles},
+                          {"errors", errors}};
+    if (want_sd) {
+      nlohmann::json kernel_sd = nlohmann::json::object(), mixture_sd = nlohmann::json::object();
+      for (int j = 0; j < kNumAngles; ++j) {
+        kernel_sd[std::string(names[j])] = u.kernel_sd(i, j);
+        mixture_sd[std::string(names[j])] = u.mixture_sd(i, j);
+      }
+      row["angle_sd"] = kernel_sd;
+      row["mixture_sd"] = mixture_sd;
+    }
+    if (want_sd && a.mixture) {
+      // The selected module's own kernels only (no zero-prior padding).
+      const int kernels = bank.modules()[e.selected[i]].inverse.kernels();
+      const size_t kmax = size_t(u.max_kernels);
+      nlohmann::json kernels_json = nlohmann::json::array();
+      for (int c = 0; c < kernels; ++c) {
+        const size_t at = (size_t(i) * kmax + c) * kNumAngles;
+        kernels_json.push_back({{"prior", u.priors[size_t(i) * kmax + c]},
+                                {"mean", std::vector<float>(u.means.begin() + at, u.means.begin() + at + kNumAngles)},
+                                {"sd", std::vector<float>(u.sds.begin() + at, u.sds.begin() + at + kNumAngles)}});
+      }
+      row["mixture"] = kernels_json;
+    }
+    out.push_back(std::move(row));
   }
   if (!a.csv.empty()) WriteFileAtomic(a.csv, csv);
   if (!a.json.empty())
@@ -134,7 +162,11 @@ void AddEstimateCommand(CLI::App& app) {
   cmd->add_option("model", a->model, "Model file from 'grasptune train'")->required();
   cmd->add_option("inputs", a->inputs, "PNG images or .h5 data sets")->required();
   cmd->add_option("--csv", a->csv, "Write one row per image: selected class, view, error, angles");
-  cmd->add_option("--json", a->json, "Write estimates with every module's error as JSON");
+  cmd->add_option("--json", a->json,
+                  "Write estimates as JSON: every module's error and, per angle, the standard deviation of the "
+                  "selected module's most probable kernel (angle_sd) and of its whole mixture (mixture_sd)");
+  cmd->add_flag("--mixture", a->mixture,
+                "With --json: also the selected module's whole mixture (prior, mean and SD of every kernel)");
   cmd->add_option("--render", a->render, "Write a PNG: each input beside a rendering of its estimated pose");
   cmd->add_option("--columns", a->columns, "Images per row of the --render sheet")->capture_default_str();
   cmd->add_option("--hand", a->hand, "Hand model for --render (glTF; default data/hand/right.glb)");

@@ -5,6 +5,8 @@
 
 #include <tiny_gltf.h>
 
+#include <dlfcn.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -223,6 +225,18 @@ fs::path HandModel::DefaultPath() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) tried.push_back(exe.parent_path().parent_path() / "data/hand/right.glb");
+  // The file holding this code when it is not the executable (the Python
+  // module in build/python, an installed shared library): the build tree's
+  // source folder, or the install prefix's share/grasptune.
+  Dl_info self{};
+  if (dladdr(reinterpret_cast<const void*>(&HandModel::DefaultPath), &self) != 0 && self.dli_fname) {
+    const fs::path dir = fs::absolute(fs::path(self.dli_fname), ec).parent_path();
+    if (!ec && dir != exe.parent_path()) {
+      tried.push_back(dir.parent_path().parent_path() / "data/hand/right.glb");
+      tried.push_back(dir.parent_path() / "share/grasptune/hand/right.glb");
+      tried.push_back(dir.parent_path().parent_path().parent_path() / "share/grasptune/hand/right.glb");
+    }
+  }
   // This source file's absolute path (CMake compiles with absolute paths)
   // finds the source tree's data folder for binaries run from anywhere.
   tried.push_back(fs::path(__FILE__).parent_path().parent_path().parent_path() / "data/hand/right.glb");

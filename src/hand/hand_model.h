@@ -21,7 +21,9 @@ class HandModel {
   // Throws Error naming the file: missing, not glTF, no skin, joints missing.
   static HandModel Load(const std::filesystem::path& path);
   // $GRASPTUNE_HAND if set, else data/hand/right.glb beside the executable's
-  // parent directory or the source tree. Throws Error if none exists.
+  // parent directory, the build tree's source folder or the install prefix
+  // (share/grasptune/hand) of the library or Python module holding this code,
+  // or the source tree. Throws Error if none exists.
   static std::filesystem::path DefaultPath();
   static HandModel LoadDefault() { return Load(DefaultPath()); }
 

@@ -1,0 +1,109 @@
+#include "bank/bank_description.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "bank/bank_training.h"
+#include "util/version.h"
+
+namespace grasptune {
+namespace {
+
+nlohmann::json Grid(const std::vector<GridResult>& grid, bool kernels) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const GridResult& g : grid) {
+    nlohmann::json j = {{"hidden", g.hidden},
+                        {"validation_score", g.validation_score},
+                        {"iterations", g.iterations},
+                        {"seconds", g.seconds}};
+    if (kernels) j["kernels"] = g.kernels;
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
+nlohmann::json Summary(const TrainingSummary& s) {
+  // JSON has no NaN: a loss without validation is null.
+  auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  return {{"optimizer", s.optimizer},
+          {"termination", TerminationToString(s.termination)},
+          {"iterations", s.iterations},
+          {"initial_loss", number(s.initial_loss)},
+          {"final_loss", number(s.final_loss)},
+          {"best_validation_loss", number(s.best_validation_loss)},
+          {"best_iteration", s.best_iteration},
+          {"seconds", s.seconds},
+          {"seed", s.seed},
+          {"restarts", s.restarts},
+          {"best_restart", s.best_restart}};
+}
+
+}  // namespace
+
+nlohmann::json DescribeBank(const ModuleBank& bank) {
+  nlohmann::json modules = nlohmann::json::array();
+  for (const Module& m : bank.modules()) {
+    const ModuleSelection& s = m.selection;
+    modules.push_back({{"label", m.key.Label()},
+                       {"grasp_class", m.key.grasp_class},
+                       {"azimuth_deg", m.key.azimuth_deg},
+                       {"elevation_deg", m.key.elevation_deg},
+                       {"mdn", {{"hidden", m.inverse.hidden()},
+                                {"kernels", m.inverse.kernels()},
+                                {"grid", Grid(s.mdn_grid, true)},
+                                {"choice", s.mdn_choice},
+                                {"summary", Summary(s.mdn_summary)}}},
+                       {"forward", {{"layers", m.forward.layer_sizes()},
+                                    {"grid", Grid(s.mlp_grid, false)},
+                                    {"choice", s.mlp_choice},
+                                    {"summary", Summary(s.mlp_summary)}}},
+                       {"train_frames", s.train_frames},
+                       {"validation_frames", s.validation_frames}});
+  }
+  const FeatureExtractor& fe = bank.extractor();
+  return {{"grasptune_version", kVersion},
+          {"features", {{"name", fe.name()}, {"inputs", fe.input_dim()}, {"components", fe.output_dim()}}},
+          {"modules", modules},
+          {"info", bank.info()}};
+}
+
+std::string DescribeBankText(const ModuleBank& bank, const std::string& source) {
+  const nlohmann::json& info = bank.info();
+  const FeatureExtractor& fe = bank.extractor();
+  std::string out = fmt::format("model {}\n", source);
+  out += fmt::format("  features: {}, {} components of {} pixels", fe.name(), fe.output_dim(), fe.input_dim());
+  if (info.contains("image_width") && info.contains("image_height"))
+    out += fmt::format(" ({}x{} images)", info["image_width"].dump(), info["image_height"].dump());
+  out += '\n';
+  if (info.contains("split")) {
+    const nlohmann::json& split = info["split"];
+    out += fmt::format("  split: {} actions per class for training/validation/test (seed {})\n", split.value("split", std::string("?")),
+                       split.value("seed", nlohmann::json()).dump());
+    for (const char* part : {"train", "validation", "test"})
+      if (split.contains(part)) out += fmt::format("    {} actions: {}\n", part, split[part].dump());
+  }
+  if (info.contains("seed")) out += fmt::format("  seed: {}\n", info["seed"].dump());
+  if (info.contains("train_options")) out += fmt::format("  training options: {}\n", info["train_options"].dump());
+  if (info.contains("dataset")) out += fmt::format("  data set: {}\n", info["dataset"].dump());
+  out += fmt::format("  {} modules:\n", bank.num_modules());
+  for (const Module& m : bank.modules()) {
+    out += fmt::format("    {}\n", ModuleReport(m));
+    const ModuleSelection& s = m.selection;
+    std::string grid;
+    for (size_t g = 0; g < s.mdn_grid.size(); ++g)
+      grid += fmt::format("{}H={} K={}: {:.4g}{}", g ? ", " : "", s.mdn_grid[g].hidden, s.mdn_grid[g].kernels,
+                          s.mdn_grid[g].validation_score, int(g) == s.mdn_choice ? " (kept)" : "");
+    out += fmt::format("      MDN grid: {}\n", grid);
+    grid.clear();
+    for (size_t g = 0; g < s.mlp_grid.size(); ++g)
+      grid += fmt::format("{}L={}: {:.4g}{}", g ? ", " : "", s.mlp_grid[g].hidden, s.mlp_grid[g].validation_score,
+                          int(g) == s.mlp_choice ? " (kept)" : "");
+    out += fmt::format("      forward grid: {}\n", grid);
+    out += fmt::format("      MDN training: {}\n      forward training: {}\n", s.mdn_summary.BriefReport(),
+                       s.mlp_summary.BriefReport());
+  }
+  return out;
+}
+
+}  // namespace grasptune
