@@ -131,12 +131,65 @@ grasptune_module(render DEPS gt_hand)
 grasptune_module(dataset DEPS gt_grasp gt_render hdf5::hdf5 ZLIB::ZLIB)
 grasptune_module(features DEPS gt_util gt_nn)
 grasptune_module(nn DEPS gt_util)
-grasptune_module(bank DEPS gt_features gt_nn gt_dataset)
-grasptune_module(experiments DEPS gt_bank)
+grasptune_module(bank DEPS gt_features gt_nn)
+grasptune_module(experiments DEPS gt_bank gt_dataset)
 grasptune_module(cli DEPS gt_experiments CLI11::CLI11)
 
 add_executable(grasptune src/main.cpp)
 target_link_libraries(grasptune PRIVATE gt_cli gt_cpu_check grasptune_warnings)
+
+# The installable libraries behind include/grasptune/, made of the stages'
+# static archives (every object is position independent) and the API:
+#   grasptune::inference  libgrasptune_inference.so: load a model, estimate
+#                         (util, nn, features, bank; no HDF5, glTF, renderer)
+#   grasptune::grasptune  libgrasptune.so: data sets, training, experiments
+function(grasptune_whole_archives target)
+  set(items -Wl,--whole-archive)
+  foreach(lib ${ARGN})
+    list(APPEND items $<TARGET_FILE:${lib}>)
+  endforeach()
+  target_link_libraries(${target} PRIVATE ${items} -Wl,--no-whole-archive)
+  add_dependencies(${target} ${ARGN})
+endfunction()
+add_library(grasptune_inference SHARED src/api/model_api.cpp $<TARGET_OBJECTS:gt_cpu_check>)
+grasptune_whole_archives(grasptune_inference gt_util gt_nn gt_features gt_bank)
+# Only angles.o (the joint names) is taken from the hand's archive.
+target_link_libraries(grasptune_inference PRIVATE $<TARGET_FILE:gt_hand>)
+add_dependencies(grasptune_inference gt_hand)
+target_link_libraries(grasptune_inference PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt PNG::PNG
+                      OpenMP::OpenMP_CXX grasptune_warnings)
+add_library(grasptune_library SHARED src/api/full_api.cpp)
+grasptune_whole_archives(grasptune_library gt_hand gt_grasp gt_render gt_dataset gt_experiments)
+target_link_libraries(grasptune_library PUBLIC grasptune_inference
+                      PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt PNG::PNG OpenMP::OpenMP_CXX
+                              TinyGLTF::TinyGLTF hdf5::hdf5 ZLIB::ZLIB grasptune_warnings)
+foreach(lib grasptune_inference grasptune_library)
+  target_include_directories(${lib} PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+                             PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
+  set_target_properties(${lib} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+                        INSTALL_RPATH "$ORIGIN")
+endforeach()
+set_target_properties(grasptune_inference PROPERTIES EXPORT_NAME inference)
+set_target_properties(grasptune_library PROPERTIES OUTPUT_NAME grasptune EXPORT_NAME grasptune)
+
+# cmake --install build --prefix P: headers, both libraries and their CMake
+# package (find_package(grasptune CONFIG)), the CLI, the Python module, the
+# default hand mesh.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS grasptune_inference grasptune_library EXPORT grasptuneTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/grasptune DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS grasptune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(gt_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/grasptune)
+install(EXPORT grasptuneTargets NAMESPACE grasptune:: DESTINATION ${gt_cmake_dir})
+configure_package_config_file(cmake/grasptuneConfig.cmake.in ${CMAKE_BINARY_DIR}/grasptuneConfig.cmake
+                              INSTALL_DESTINATION ${gt_cmake_dir})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/grasptuneConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/grasptuneConfig.cmake ${CMAKE_BINARY_DIR}/grasptuneConfigVersion.cmake
+        DESTINATION ${gt_cmake_dir})
+install(FILES data/hand/right.glb data/hand/LICENSE.md DESTINATION ${CMAKE_INSTALL_DATADIR}/grasptune/hand OPTIONAL)
 
 # End to end: `grasptune reproduce` on a tiny set (6 actions, views 0 and 20,
 # 8 frames, split 2/1/3, quick grid, 2 repeats, both data sets, every method),
@@ -156,6 +209,15 @@ set_tests_properties(check_results PROPERTIES FIXTURES_REQUIRED reproduce_result
 
 if(GRASPTUNE_PYTHON)
   add_subdirectory(python)
+endif()
+
+# The installed package used as a consumer would: install into a temporary
+# prefix, build examples/cpp against it, run it (tests/install/consumer.sh).
+if(GRASPTUNE_TESTS)
+  add_test(NAME installed_consumer
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install/consumer.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR}/test-install ${CMAKE_CXX_COMPILER} $<IF:$<BOOL:${GRASPTUNE_PYTHON}>,${GRASPTUNE_PYTHON_EXECUTABLE},none>)
+  set_tests_properties(installed_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
 
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*_bench.cpp)

@@ -31,3 +31,9 @@ if(GRASPTUNE_TESTS)
   set_tests_properties(python_tests PROPERTIES TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${GT_PYTHON_DIR};GRASPTUNE_CLI=$<TARGET_FILE:grasptune>;GRASPTUNE_HAND=${CMAKE_SOURCE_DIR}/data/hand/right.glb")
 endif()
+
+# Installed beside Debian's own modules unless told otherwise.
+set(GRASPTUNE_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+    "Where cmake --install puts the Python module, relative to the prefix")
+install(TARGETS grasptune_python LIBRARY DESTINATION ${GRASPTUNE_PYTHON_INSTALL_DIR})
+install(FILES grasptune.pyi DESTINATION ${GRASPTUNE_PYTHON_INSTALL_DIR})

@@ -224,7 +224,10 @@ fs::path HandModel::DefaultPath() {
   std::vector<fs::path> tried;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) tried.push_back(exe.parent_path().parent_path() / "data/hand/right.glb");
+  if (!ec) {
+    tried.push_back(exe.parent_path().parent_path() / "data/hand/right.glb");
+    tried.push_back(exe.parent_path().parent_path() / "share/grasptune/hand/right.glb");  // installed
+  }
   // The file holding this code when it is not the executable (the Python
   // module in build/python, an installed shared library): the build tree's
   // source folder, or the install prefix's share/grasptune.

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -10,6 +11,7 @@
 #include "dataset/dataset.h"
 #include "util/atomic_file.h"
 #include "util/image.h"
+#include "hand/angles.h"
 
 namespace grasptune {
 namespace {
@@ -165,6 +167,55 @@ TEST(EstimateCommand, TrainEstimateAndWrongImageSize) {
   EXPECT_EQ(RunArgs({"estimate", model.string(), wrong.string(), "--csv", csv3.string()}), 1);
   EXPECT_FALSE(fs::exists(csv3));
   EXPECT_EQ(RunArgs({"estimate", data.string(), png.string()}), 1);  // not a model file
+}
+
+// estimate --json gives each angle's SD; --mixture the selected module's
+// kernels, whose most probable one has that SD and whose moments give
+// mixture_sd. info describes the same model's modules and split.
+TEST(EstimateCommand, JsonUncertaintyAndInfo) {
+  const fs::path data = Dir() / "sd.h5", model = Dir() / "sd.gtm", json = Dir() / "sd.json",
+                 info = Dir() / "info.json";
+  ASSERT_EQ(RunArgs({"generate", "-o", data.string(), "--classes", "PG,WH", "--views=0", "--actions", "3",
+                     "--frames", "8", "--size", "24x33", "--supersample", "1", "-q"}),
+            0);
+  ASSERT_EQ(RunArgs({"train", data.string(), "--classes", "PG,WH", "--views=0", "--split", "1/1/1",
+                     "--components", "5", "--quick", "-q", "-o", model.string()}),
+            0);
+  EXPECT_EQ(RunArgs({"estimate", model.string(), data.string(), "--mixture"}), 1);  // needs --json
+  ASSERT_EQ(RunArgs({"estimate", model.string(), data.string(), "--json", json.string(), "--mixture"}), 0);
+  const auto rows = nlohmann::json::parse(ReadFile(json, "json"))["estimates"];
+  ASSERT_EQ(rows.size(), 48u);
+  for (const auto& row : rows) {
+    const auto& kernels = row["mixture"];
+    ASSERT_EQ(kernels.size(), 4u);  // the quick grid's K
+    size_t best = 0;
+    for (size_t k = 1; k < kernels.size(); ++k)
+      if (kernels[k]["prior"].get<double>() > kernels[best]["prior"].get<double>()) best = k;
+    for (int j = 0; j < 16; ++j) {
+      const std::string name(AngleNames()[j]);
+      EXPECT_EQ(row["angle_sd"][name].get<float>(), kernels[best]["sd"][j].get<float>());
+      EXPECT_NEAR(row["angles"][name].get<double>(), kernels[best]["mean"][j].get<double>(), 1e-2);
+      double mean = 0, var = 0;
+      for (const auto& k : kernels) mean += k["prior"].get<double>() * k["mean"][j].get<double>();
+      for (const auto& k : kernels) {
+        const double s = k["sd"][j].get<double>(), d = k["mean"][j].get<double>() - mean;
+        var += k["prior"].get<double>() * (s * s + d * d);
+      }
+      EXPECT_NEAR(row["mixture_sd"][name].get<double>(), std::sqrt(var), 1e-4 * std::sqrt(var) + 1e-6);
+      EXPECT_GT(row["angle_sd"][name].get<double>(), 0);
+    }
+  }
+  ASSERT_EQ(RunArgs({"info", model.string(), "--json", info.string()}), 0);
+  const auto d = nlohmann::json::parse(ReadFile(info, "json"));
+  ASSERT_EQ(d["modules"].size(), 2u);
+  EXPECT_EQ(d["modules"][0]["label"], "PG@0");
+  EXPECT_EQ(d["modules"][1]["mdn"]["kernels"], 4);
+  EXPECT_EQ(d["modules"][1]["mdn"]["grid"].size(), 1u);
+  EXPECT_EQ(d["features"]["components"], 5);
+  EXPECT_EQ(d["info"]["split"]["split"], "1/1/1");
+  EXPECT_EQ(d["info"]["dataset"]["generator_options"]["frames"], 8);
+  EXPECT_EQ(RunArgs({"info", data.string()}), 1);  // not a model file
+  EXPECT_EQ(RunArgs({"info", (Dir() / "missing.gtm").string()}), 1);
 }
 
 TEST(ReproduceCommand, BadOptionsFailBeforeWorkAndLeaveNoOutput) {

@@ -1,0 +1,83 @@
+#pragma once
+// grasptune's full API: the synthetic data set (generate, read, write),
+// training a model, and the paper's experiments; with the inference API of
+// grasptune/model.h. Link grasptune::grasptune.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "grasptune/model.h"
+
+namespace grasptune::api {
+
+// Frames with their joint angles and labels; the command line's HDF5 file.
+class DataSet {
+ public:
+  std::size_t size() const;
+  int width() const;
+  int height() const;
+  const std::uint8_t* images() const;  // size x height x width
+  const float* joints() const;         // size x 16, degrees
+  const std::int32_t* grasp_class() const;  // size, index into class_names()
+  const float* view_azimuth_deg() const;
+  const float* view_elevation_deg() const;
+  const std::int32_t* action() const;
+  const std::int32_t* frame() const;
+  std::vector<std::string> class_names() const;
+  std::string source() const;  // the file it was read from, or "<generated>"
+
+  DataSet(DataSet&&) noexcept;
+  DataSet& operator=(DataSet&&) noexcept;
+  ~DataSet();
+  struct Impl;
+  explicit DataSet(std::unique_ptr<Impl> impl);
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+// As `grasptune generate`: the named data set, with every field set here
+// (non-empty, non-zero, seed >= 0) taking the place of its value.
+struct GenerateSettings {
+  std::string dataset = "paper";  // or "varied"
+  std::vector<std::string> classes;
+  std::vector<double> azimuths_deg, elevations_deg;
+  int actions = 0, frames = 0, width = 0, height = 0;
+  std::int64_t seed = -1;
+  int threads = 0;
+};
+DataSet Generate(const GenerateSettings& settings);
+DataSet ReadDataSet(const std::string& path);
+void WriteDataSet(const std::string& path, const DataSet& data);  // atomic
+
+// As `grasptune train`.
+struct TrainSettings {
+  std::vector<std::string> classes{"PG", "WH"};
+  std::vector<double> views{0};
+  int split_train = 5, split_validation = 5, split_test = 10;  // actions per class
+  std::uint64_t seed = 1;
+  int components = 30;
+  std::string features = "pca", preset = "best";
+  bool quick = false;  // one grid point per network
+  int threads = 0;
+};
+Model Train(const DataSet& data, const TrainSettings& settings);
+
+// One of the paper's experiments ("DA-TEST", "DV-TEST-1", "DV-TEST-2"):
+// trains its bank on the data set and evaluates it on the test actions.
+struct ExperimentGroup {
+  std::string grasp_class;
+  double view_azimuth_deg = 0;
+  int frames = 0;
+  double rms = 0, enorm_mean = 0;
+  double esel_pct = -1;  // -1 where E_SEL does not apply
+};
+struct ExperimentReport {
+  std::string name;
+  std::vector<ExperimentGroup> groups;
+  double seconds = 0;
+};
+ExperimentReport RunExperiment(const DataSet& data, const std::string& name, const TrainSettings& settings);
+
+}  // namespace grasptune::api

@@ -1,0 +1,66 @@
+#pragma once
+// grasptune's inference API: load a trained model and estimate the 16 joint
+// angles, grasp class and viewpoint of gray images. Needs only the library
+// grasptune::inference (no HDF5, glTF or renderer). Stable: nothing here
+// exposes grasptune's internals or third-party types.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace grasptune::api {
+
+// Every failure: bad input, unreadable or corrupt files. what() is the
+// command line's message, naming the input at fault.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+const char* Version();
+inline constexpr int kNumAngles = 16;
+std::vector<std::string> JointNames();  // the 16 angles, in the order of every result
+
+struct EstimateSettings {
+  double soft_temperature = 0;  // > 0: softmax(-err / T) combination of every module
+  int threads = 0;              // 0: all cores
+};
+
+struct EstimateResult {
+  int size = 0, modules = 0;
+  std::vector<float> angles;      // size x 16, degrees, row-major
+  std::vector<float> angle_sd;    // size x 16: SD of the selected module's most probable kernel
+  std::vector<float> mixture_sd;  // size x 16: SD of the selected module's whole mixture
+  std::vector<float> errors;      // size x modules: squared feature error of every module
+  std::vector<int> module;        // size: index of the selected module
+  std::vector<std::string> grasp_class;  // size: its class
+  std::vector<double> view_azimuth_deg, view_elevation_deg;  // size: its view
+};
+
+// A trained module bank (the command line's model file).
+class Model {
+ public:
+  static Model Load(const std::string& path);
+  void Save(const std::string& path) const;  // atomic
+  int image_width() const;
+  int image_height() const;
+  std::vector<std::string> module_labels() const;  // "PG@-20", ...
+  // What `grasptune info --json` prints.
+  std::string DescribeJson() const;
+  // n 8-bit gray images of image_width() x image_height(), row-major, one after another.
+  EstimateResult Estimate(const std::uint8_t* images, std::size_t n, const EstimateSettings& settings = {}) const;
+
+  Model(Model&&) noexcept;
+  Model& operator=(Model&&) noexcept;
+  ~Model();
+  struct Impl;
+  explicit Model(std::unique_ptr<Impl> impl);
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace grasptune::api

@@ -1,0 +1,32 @@
+#pragma once
+// The insides of the public API's handles (include/grasptune/), shared by the
+// inference and the full library.
+#include <string>
+#include <utility>
+
+#include "bank/module_bank.h"
+#include "grasptune/model.h"
+#include "util/error.h"
+
+namespace grasptune::api {
+
+struct Model::Impl {
+  ModuleBank bank;
+  int width = 0, height = 0;
+};
+
+// The model's image size as `grasptune estimate` reads it; throws
+// grasptune::Error naming `source` when it disagrees with the extractor.
+Model WrapBank(ModuleBank bank, const std::string& source);
+
+// Runs `f`, turning grasptune's internal Error into the public one.
+template <typename F>
+auto Translate(F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const grasptune::Error& e) {
+    throw Error(e.what());
+  }
+}
+
+}  // namespace grasptune::api

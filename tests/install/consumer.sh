@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# The installed package as a consumer sees it: cmake --install into a fresh
+# prefix, examples/cpp built against it with find_package, both programs run
+# and agree, the inference-only one needs no HDF5, glTF or renderer, and the
+# installed CLI and Python module read the model the example wrote.
+# Usage: consumer.sh BUILD_DIR SOURCE_DIR WORK_DIR CXX PYTHON|none
+set -euo pipefail
+build=$1 src=$2 work=$3 cxx=$4 python=$5
+rm -rf "$work"
+mkdir -p "$work/out"
+prefix=$work/prefix
+cmake --install "$build" --prefix "$prefix" > "$work/install.log"
+for f in include/grasptune/grasptune.h include/grasptune/model.h lib/cmake/grasptune/grasptuneConfig.cmake bin/grasptune \
+         share/grasptune/hand/right.glb; do
+  [ -e "$prefix/$f" ] || { echo "not installed: $f"; exit 1; }
+done
+ls "$prefix"/lib/libgrasptune.so* "$prefix"/lib/libgrasptune_inference.so* > /dev/null
+if grep -rq "wt-\|/src/" "$prefix/include/grasptune"; then echo "public headers name internal paths"; exit 1; fi
+
+# No GRASPTUNE_HAND: the library finds the installed mesh itself.
+unset GRASPTUNE_HAND
+cmake -S "$src/examples/cpp" -B "$work/build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER="$cxx" \
+      -DCMAKE_BUILD_TYPE=Release > "$work/configure.log" || { cat "$work/configure.log"; exit 1; }
+cmake --build "$work/build" -j 2 > "$work/build.log" || { cat "$work/build.log"; exit 1; }
+
+"$work/build/train_and_estimate" "$work/out" | tee "$work/full.txt"
+"$work/build/estimate_only" "$work/out/model.gtm" "$work/out/images.raw" | tee "$work/inference.txt"
+# The same frames give the same estimates through either library.
+diff <(grep '^frame' "$work/full.txt") "$work/inference.txt"
+[ "$(grep -c '^frame' "$work/inference.txt")" = 4 ]
+grep -q '^DA-TEST PG@0: RMS' "$work/full.txt"
+grep -q "^expected error: data set file '.*missing.h5' does not exist" "$work/full.txt"
+
+# Inference alone links none of HDF5, tinygltf or the renderer.
+needed() { readelf -d "$1" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p'; }
+needed "$work/build/estimate_only" | tee "$work/needed.txt"
+grep -q '^libgrasptune_inference.so' "$work/needed.txt"
+if needed "$work/build/estimate_only" | grep -q '^libgrasptune\.so'; then echo "estimate_only links libgrasptune"; exit 1; fi
+# (zlib comes only as libpng's own dependency.)
+if ldd "$work/build/estimate_only" | grep -Eiq 'hdf5|tinygltf|libgrasptune\.so'; then
+  echo "the inference-only program loads HDF5, tinygltf or libgrasptune:"; ldd "$work/build/estimate_only"; exit 1
+fi
+if needed "$prefix"/lib/libgrasptune_inference.so | grep -Eq 'hdf5|tinygltf|libz\.'; then
+  echo "libgrasptune_inference.so links HDF5, tinygltf or zlib"; exit 1
+fi
+needed "$prefix"/lib/libgrasptune.so | grep -q hdf5  # and the full library does
+if nm -D --defined-only "$prefix"/lib/libgrasptune_inference.so | grep -Eq 'Renderer|HandModel|ReadDataset'; then
+  echo "libgrasptune_inference.so holds the renderer, hand or data set code"; exit 1
+fi
+
+# The installed CLI and Python module read the example's model.
+"$prefix/bin/grasptune" info "$work/out/model.gtm" | grep -q "2 modules"
+if [ "$python" != none ]; then
+  PYTHONPATH="$prefix/lib/python3/dist-packages" "$python" -c "
+import grasptune as gt, numpy as np
+m = gt.load_model('$work/out/model.gtm')
+w, h = m.image_size
+e = m.estimate(np.fromfile('$work/out/images.raw', np.uint8).reshape(-1, h, w))
+print('python:', e.angles.shape, gt.__file__)
+assert gt.__file__.startswith('$prefix')
+"
+fi
+echo "installed consumer: ok"
