@@ -23,10 +23,11 @@ py::object JsonToPython(const nlohmann::json& j) { return py::module_::import("j
 struct PyModel {
   ModuleBank bank;
   int width = 0, height = 0;
+  std::string source;  // the file it was read from, or "<trained>"
 };
 
 PyModel Wrap(ModuleBank bank, const std::string& source) {
-  PyModel m{std::move(bank)};
+  PyModel m{std::move(bank), 0, 0, source};
   // As `grasptune estimate`: the image size the bank records.
   m.width = m.bank.info().value("image_width", 98);
   m.height = m.bank.info().value("image_height", 135);
@@ -155,6 +156,7 @@ void BindModel(py::module_& m) {
             OnFile(path, false, [&] { model.bank.Save(path); });
           },
           py::arg("path"), "Writes the model file (atomically), as `grasptune train -o`.")
+      .def_property_readonly("source", [](const PyModel& model) { return model.source; })
       .def_property_readonly("image_size", [](const PyModel& model) { return std::pair(model.width, model.height); })
       .def_property_readonly("class_names", [](const PyModel& model) { return BankClasses(model.bank); })
       .def_property_readonly("views", [](const PyModel& model) { return BankViews(model.bank); })
@@ -166,7 +168,7 @@ void BindModel(py::module_& m) {
                              })
       .def_property_readonly("info", [](const PyModel& model) { return JsonToPython(DescribeBank(model.bank)); },
                              "What `grasptune info --json` prints: modules, grids, summaries, features, split.")
-      .def("describe", [](const PyModel& model) { return DescribeBankText(model.bank, "<python>"); },
+      .def("describe", [](const PyModel& model) { return DescribeBankText(model.bank, model.source); },
            "What `grasptune info` prints.")
       .def("__repr__", [](const PyModel& model) {
         return fmt::format("<grasptune.Model {} modules, {} {} features, {}x{} images>", model.bank.num_modules(),

@@ -64,8 +64,10 @@ struct TrainSettings {
 };
 Model Train(const DataSet& data, const TrainSettings& settings);
 
-// One of the paper's experiments ("DA-TEST", "DV-TEST-1", "DV-TEST-2"):
-// trains its bank on the data set and evaluates it on the test actions.
+// One of the paper's experiments ("DA-TEST", "DV-TEST-1", "DV-TEST-2") over
+// settings.views and settings.classes: trains its bank (PCA features; the
+// split, seed, components, preset and quick of `settings`) on the data set
+// and evaluates it on the test actions.
 struct ExperimentGroup {
   std::string grasp_class;
   double view_azimuth_deg = 0;

@@ -109,6 +109,7 @@ def test_models_cross_between_python_and_cli(work, data_file, model, cli):
     cli("train", data_file, "--classes", "PG,WH", "--views=-40,0,40", "--split", "2/2/2", "--quick", "--seed", 1,
         "-q", "-o", cli_model)
     from_cli = gt.load_model(cli_model)
+    assert from_cli.source == str(cli_model) and str(cli_model) in from_cli.describe()
     np.testing.assert_array_equal(from_cli.estimate(ds.images).angles, est.angles)
     info = cli("info", cli_model, "--json", "-").stdout
     assert json.loads(info)["info"]["split"] == model.info["info"]["split"]
