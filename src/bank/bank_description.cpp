@@ -84,8 +84,30 @@ std::string DescribeBankText(const ModuleBank& bank, const std::string& source) 
       if (split.contains(part)) out += fmt::format("    {} actions: {}\n", part, split[part].dump());
   }
   if (info.contains("seed")) out += fmt::format("  seed: {}\n", info["seed"].dump());
-  if (info.contains("train_options")) out += fmt::format("  training options: {}\n", info["train_options"].dump());
-  if (info.contains("dataset")) out += fmt::format("  data set: {}\n", info["dataset"].dump());
+  // The options that shape a model most, in one line each; `info --json`
+  // has every one.
+  auto field = [](const nlohmann::json& j, const char* key) {
+    if (!j.is_object() || !j.contains(key)) return std::string("?");
+    return j[key].is_string() ? j[key].get<std::string>() : j[key].dump();
+  };
+  if (info.contains("train_options")) {
+    const nlohmann::json& t = info["train_options"];
+    out += fmt::format("  training: MDN H {} x K {} ({}, up to {} iterations), forward L {}, MDN chosen by {}\n",
+                       field(t, "mdn_hidden"), field(t, "mdn_kernels"),
+                       t.contains("mdn") ? field(t["mdn"], "optimizer") : "?",
+                       t.contains("mdn") ? field(t["mdn"], "max_iterations") : "?", field(t, "mlp_hidden"),
+                       t.value("select_mdn_by_estimate", true) ? "validation error of the estimate"
+                                                               : "validation likelihood");
+  }
+  if (info.contains("dataset")) {
+    const nlohmann::json& d = info["dataset"];
+    const nlohmann::json g = d.value("generator_options", nlohmann::json());
+    out += fmt::format("  data set: {} (seed {}, grasptune {})\n", field(d, "source"), field(d, "seed"),
+                       field(d, "version"));
+    out += fmt::format("    {} data set, classes {}, azimuths {}, elevations {}, {} actions x {} frames\n",
+                       field(g, "dataset"), field(g, "classes"), field(g, "azimuths_deg"), field(g, "elevations_deg"),
+                       field(g, "actions"), field(g, "frames"));
+  }
   out += fmt::format("  {} modules:\n", bank.num_modules());
   for (const Module& m : bank.modules()) {
     out += fmt::format("    {}\n", ModuleReport(m));
