@@ -216,7 +216,8 @@ endif()
 if(GRASPTUNE_TESTS)
   add_test(NAME installed_consumer
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install/consumer.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
-                   ${CMAKE_BINARY_DIR}/test-install ${CMAKE_CXX_COMPILER} $<IF:$<BOOL:${GRASPTUNE_PYTHON}>,${GRASPTUNE_PYTHON_EXECUTABLE},none>)
+                   ${CMAKE_BINARY_DIR}/test-install ${CMAKE_CXX_COMPILER}
+                   $<IF:$<BOOL:${GRASPTUNE_PYTHON}>,${GRASPTUNE_PYTHON_EXECUTABLE},none> "${GRASPTUNE_PYTHON_INSTALL_DIR}")
   set_tests_properties(installed_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
 

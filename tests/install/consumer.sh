@@ -3,9 +3,9 @@
 # prefix, examples/cpp built against it with find_package, both programs run
 # and agree, the inference-only one needs no HDF5, glTF or renderer, and the
 # installed CLI and Python module read the model the example wrote.
-# Usage: consumer.sh BUILD_DIR SOURCE_DIR WORK_DIR CXX PYTHON|none
+# Usage: consumer.sh BUILD_DIR SOURCE_DIR WORK_DIR CXX PYTHON|none PYTHON_INSTALL_DIR
 set -euo pipefail
-build=$1 src=$2 work=$3 cxx=$4 python=$5
+build=$1 src=$2 work=$3 cxx=$4 python=$5 python_dir=${6:-lib/python3/dist-packages}
 rm -rf "$work"
 mkdir -p "$work/out"
 prefix=$work/prefix
@@ -51,7 +51,7 @@ fi
 # The installed CLI and Python module read the example's model.
 "$prefix/bin/grasptune" info "$work/out/model.gtm" | grep -q "2 modules"
 if [ "$python" != none ]; then
-  PYTHONPATH="$prefix/lib/python3/dist-packages" "$python" -c "
+  PYTHONPATH="$prefix/$python_dir" "$python" -c "
 import grasptune as gt, numpy as np
 m = gt.load_model('$work/out/model.gtm')
 w, h = m.image_size
