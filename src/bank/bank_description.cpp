@@ -49,6 +49,12 @@ nlohmann::json DescribeBank(const ModuleBank& bank) {
                        {"grasp_class", m.key.grasp_class},
                        {"azimuth_deg", m.key.azimuth_deg},
                        {"elevation_deg", m.key.elevation_deg},
+                       {"skip", m.skip.empty() ? nlohmann::json(nullptr)
+                                               : nlohmann::json{{"lambda", m.skip.lambda},
+                                                                {"factor", std::isinf(m.skip.factor)
+                                                                               ? nlohmann::json("inf")
+                                                                               : nlohmann::json(m.skip.factor)},
+                                                                {"validation_mse", m.skip.validation_mse}}},
                        {"mdn", {{"hidden", m.inverse.hidden()},
                                 {"kernels", m.inverse.kernels()},
                                 {"grid", Grid(s.mdn_grid, true)},

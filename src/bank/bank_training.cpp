@@ -30,7 +30,12 @@ BankTrainOptions::BankTrainOptions() {
   // Weight decay (alpha 0.01-100) did not help and stays off.
   mdn.optimizer = OptimizerType::kScg;
   mdn.optimizer_options.max_iterations = 600;
-  mdn.optimizer_options.patience = 200;  // long enough to pass the initial rise
+  // With the skip path the MDN only models the skip path's residual, and its
+  // best validation point comes within the first few iterations (on `paper`,
+  // R = 2: after 0-12 of them in DA-TEST and DV-TEST-1), so 50 iterations
+  // without improvement are enough; the MDN alone needs 200 to pass its
+  // initial rise (kLongMdnPatience, restored with the skip path's departure).
+  mdn.optimizer_options.patience = 50;
   mdn.validate_estimate = true;
   mdn.shared_input_scale = true;
   mdn.sigma_floor = 0.3;

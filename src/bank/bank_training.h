@@ -29,6 +29,9 @@ enum class SkipPath { kNone, kModule, kShared };
 std::string SkipPathToString(SkipPath p);  // "none", "module", "shared"
 SkipPath SkipPathFromString(const std::string& s);  // throws Error naming the known values
 
+// Early-stopping patience of an MDN trained without the skip path.
+constexpr int kLongMdnPatience = 200;
+
 struct BankTrainOptions {
   std::vector<int> mdn_hidden{5, 7, 9};
   std::vector<int> mdn_kernels{3, 4, 5, 6, 7, 8, 9, 10};

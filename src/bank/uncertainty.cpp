@@ -55,12 +55,19 @@ EstimateUncertainty ComputeUncertainty(const ModuleBank& bank, const Estimates& 
     for (int i = 0; i < n; ++i)
       if (e.selected[i] == mi) rows.push_back(i);
     if (rows.empty()) continue;
-    const Mdn& mdn = bank.modules()[mi].inverse;
+    const Module& module = bank.modules()[mi];
+    const Mdn& mdn = module.inverse;
     Eigen::MatrixXd x(rows.size(), e.features.cols());
     for (size_t r = 0; r < rows.size(); ++r) x.row(r) = e.features.row(rows[r]).cast<double>();
     const MixtureMoments m = ComputeMixtureMoments(mdn, x);
+    // The widths and the mixture's spread do not depend on the skip path (it
+    // shifts every kernel's mean by the same skip(x)); the means do.
     Mixture mix;
-    if (with_mixture) mix = mdn.PredictMixture(x);
+    Eigen::MatrixXd shift;
+    if (with_mixture) {
+      mix = mdn.PredictMixture(x);
+      shift = module.skip.empty() ? Eigen::MatrixXd::Zero(x.rows(), kNumAngles) : module.skip.Apply(x);
+    }
     const Eigen::RowVectorXd& scale = mdn.target_standardizer().scale;
     for (size_t r = 0; r < rows.size(); ++r) {
       const int i = rows[r];
@@ -71,7 +78,7 @@ EstimateUncertainty ComputeUncertainty(const ModuleBank& bank, const Estimates& 
         u.priors[size_t(i) * kmax + j] = float(mix.priors(r, j));
         for (int d = 0; d < kNumAngles; ++d) {
           const size_t at = (size_t(i) * kmax + j) * kNumAngles + d;
-          u.means[at] = float(mix.means[j](r, d));
+          u.means[at] = float(mix.means[j](r, d) + shift(r, d));
           u.sds[at] = float(mix.sigmas(r, j) * scale[d]);
         }
       }

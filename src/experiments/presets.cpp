@@ -26,8 +26,12 @@ const std::vector<PaperDeparture>& PaperDepartures() {
        "each input standardised on its own", [](BankTrainOptions& o) { o.mdn.shared_input_scale = plain.shared_input_scale; }},
       {"mdn-linear-skip",
        "inverse model with a linear skip path: a ridge map on the pooled training frames, corrected per module by "
-       "a ridge fit shrunk towards it; the MDN models what it leaves",
-       "the MDN alone", [](BankTrainOptions& o) { o.mdn_skip = SkipPath::kNone; }},
+       "a ridge fit shrunk towards it; the MDN models what it leaves (early-stopping patience 50)",
+       "the MDN alone (and the MDN's early-stopping patience back to 200 iterations)",
+       [](BankTrainOptions& o) {
+         o.mdn_skip = SkipPath::kNone;
+         o.mdn.optimizer_options.patience = kLongMdnPatience;
+       }},
       {"mdn-sigma-floor", "kernel widths floored at 0.3 (standardised target units)",
        "no floor beyond numerical safety (1e-3)", [](BankTrainOptions& o) { o.mdn.sigma_floor = plain.sigma_floor; }},
   };
