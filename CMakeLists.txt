@@ -149,6 +149,13 @@ add_test(NAME check_results
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/experiments/check_results.py ${GT_REPRODUCE_DIR}/out)
 set_tests_properties(check_results PROPERTIES FIXTURES_REQUIRED reproduce_results TIMEOUT 300)
 
+# SIGINT and SIGTERM during generate and reproduce leave no partial output; a
+# reproduce rerun reuses the finished runs and equals an uninterrupted run.
+add_test(NAME cli_interrupt_and_reuse
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/cli/interrupt_test.py $<TARGET_FILE:grasptune>
+                 ${CMAKE_SOURCE_DIR}/data/hand/right.glb ${CMAKE_BINARY_DIR}/test-interrupt)
+set_tests_properties(cli_interrupt_and_reuse PROPERTIES TIMEOUT 300)
+
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*_bench.cpp)
 if(bench_srcs AND GRASPTUNE_TESTS)
   add_executable(grasptune_bench ${bench_srcs})

@@ -5,6 +5,7 @@
 
 #include "features/feature_extractor.h"
 #include "util/error.h"
+#include "util/interrupt.h"
 #include "util/version.h"
 
 namespace grasptune {
@@ -93,6 +94,7 @@ int RunCli(int argc, char** argv) {
   AddEvalCommand(app);
   AddEstimateCommand(app);
   AddReproduceCommand(app);
+  InstallInterruptHandlers();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -23,6 +23,7 @@
 #include "experiments/presets.h"
 #include "experiments/protocol.h"
 #include "experiments/results_files.h"
+#include "experiments/run_cache.h"
 #include "util/archive.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
@@ -38,7 +39,7 @@ struct ReproduceArgs {
   uint64_t seed = 1;
   int threads = 0, repeats = 5, actions = 0, frames = 0, components = 30;
   std::string features = "pca";
-  bool quick = false, quiet = false;
+  bool quick = false, quiet = false, fresh = false;
 };
 
 // A named data set from the cache, keyed by a hash of its options, or
@@ -149,8 +150,14 @@ void RunReproduce(const ReproduceArgs& a) {
   long total_steps = 0, step = 0;
   for (const auto& d : datasets) total_steps += long(ExperimentsForViews(d.views, d.classes).size()) * a.repeats;
 
+  // Finished runs are kept in <cache>/runs, keyed by everything that
+  // determines them (experiments/run_cache.h): a rerun after an interruption
+  // recomputes only the runs that were not finished.
+  const std::filesystem::path runs_dir = std::filesystem::path(a.cache) / "runs";
+  long reused = 0, computed = 0;
   std::vector<ReproduceEntry> entries;
   for (const auto& d : datasets) {
+    const std::string dataset_key = d.options.dump();
     for (const auto& spec : ExperimentsForViews(d.views, d.classes)) {
       std::vector<size_t> first(options.methods.size());
       for (size_t m = 0; m < options.methods.size(); ++m) {
@@ -162,19 +169,51 @@ void RunReproduce(const ReproduceArgs& a) {
         Stopwatch rc;
         const std::string tag = fmt::format("[{}/{}] {} {} repeat {}/{}", step, total_steps, d.name, spec.name, r + 1,
                                             a.repeats);
-        std::vector<MethodRun> runs = RunRepeat(d.data, d.name + " data set", spec, options, r, [&](const std::string& s) {
-          if (!a.quiet) {
-            std::fprintf(stderr, "reproduce: %s: %s\n", tag.c_str(), s.c_str());
-            std::fflush(stderr);
+        std::vector<std::optional<MethodRun>> got(options.methods.size());
+        std::vector<std::filesystem::path> cached(options.methods.size());
+        ProtocolOptions missing = options;
+        missing.methods.clear();
+        for (size_t m = 0; m < options.methods.size(); ++m) {
+          const RunKey key{d.name, dataset_key, spec, options.methods[m], r, CodeIdentity()};
+          cached[m] = runs_dir / RunCacheFileName(key, options);
+          std::string why;
+          if (!a.fresh) got[m] = LoadCachedRun(cached[m], &why);
+          if (got[m] && (!(got[m]->method == options.methods[m]) || got[m]->repeat != r)) {
+            why = "it holds another run";
+            got[m].reset();
           }
-        });
-        for (size_t m = 0; m < runs.size(); ++m) {
+          if (!why.empty())
+            std::fprintf(stderr, "reproduce: cached run %s unusable (%s); running it again\n", cached[m].c_str(),
+                         why.c_str());
+          if (!got[m]) missing.methods.push_back(options.methods[m]);
+        }
+        const long reused_here = long(options.methods.size() - missing.methods.size());
+        if (!missing.methods.empty()) {
+          std::vector<MethodRun> runs = RunRepeat(d.data, d.name + " data set", spec, missing, r, [&](const std::string& s) {
+            if (!a.quiet) {
+              std::fprintf(stderr, "reproduce: %s: %s\n", tag.c_str(), s.c_str());
+              std::fflush(stderr);
+            }
+          });
+          std::filesystem::create_directories(runs_dir);
+          size_t next = 0;
+          for (size_t m = 0; m < options.methods.size(); ++m) {
+            if (got[m]) continue;
+            if (next >= runs.size() || !(runs[next].method == options.methods[m]))
+              Fail("reproduce: runs of {} {} repeat {} out of order", d.name, spec.name, r);
+            SaveCachedRun(cached[m], runs[next]);
+            got[m] = std::move(runs[next++]);
+          }
+        }
+        reused += reused_here;
+        computed += long(missing.methods.size());
+        for (size_t m = 0; m < got.size(); ++m) {
           ReproduceEntry& e = entries[first[m]];
           const std::string rel = fmt::format("{}/{}/{}/repeat-{}.csv", d.name, spec.name, e.method.Slug(), r);
           std::filesystem::create_directories((std::filesystem::path(a.out) / rel).parent_path());
-          WritePredictionsCsv(std::filesystem::path(a.out) / rel, runs[m].predictions);
+          WritePredictionsCsv(std::filesystem::path(a.out) / rel, got[m]->predictions);
           ReproduceRun rr;
-          rr.run = std::move(runs[m]);
+          rr.run = std::move(*got[m]);
           rr.predictions_file = rel;
           // Keep one repeat's frames of the bank for the report's sample sheet; drop the rest.
           if (!(r == 0 && e.method == MethodSpec{"action-tuned", "best"})) {
@@ -183,7 +222,13 @@ void RunReproduce(const ReproduceArgs& a) {
           }
           e.runs.push_back(std::move(rr));
         }
-        std::printf("reproduce: %s done in %.1f s (%.1f s so far)\n", tag.c_str(), rc.Seconds(), clock.Seconds());
+        const std::string how =
+            reused_here == 0 ? std::string()
+            : missing.methods.empty()
+                ? fmt::format(", all {} runs reused from the cache", reused_here)
+                : fmt::format(", {} of {} runs reused from the cache", reused_here, options.methods.size());
+        std::printf("reproduce: %s done in %.1f s (%.1f s so far%s)\n", tag.c_str(), rc.Seconds(), clock.Seconds(),
+                    how.c_str());
         std::fflush(stdout);
       }
     }
@@ -254,6 +299,7 @@ void RunReproduce(const ReproduceArgs& a) {
   written.push_back("results.json");
   std::printf("\nreproduce: wrote %s and %zu predictions files into %s\n", fmt::format("{}", fmt::join(written, ", ")).c_str(),
               entries.size() * size_t(a.repeats), a.out.c_str());
+  std::printf("reproduce: reused %ld runs from the cache %s, computed %ld\n", reused, runs_dir.c_str(), computed);
   std::printf("reproduce: total %.1f s (%.1f min) with %d threads\n", clock.Seconds(), clock.Seconds() / 60,
               a.threads > 0 ? a.threads : omp_get_max_threads());
 }
@@ -286,6 +332,8 @@ void AddReproduceCommand(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--hand", a->hand, "Hand model (glTF; default data/hand/right.glb)");
   cmd->add_flag("--quick", a->quick, "One grid point per network and short training (a smoke test, not the paper)");
+  cmd->add_flag("--fresh", a->fresh,
+                "Recompute every run even where --cache holds it finished (data sets are still reused)");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress lines");
   cmd->callback([a] { RunReproduce(*a); });
 }

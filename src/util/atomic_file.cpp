@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "util/error.h"
+#include "util/interrupt.h"
 
 namespace grasptune {
 namespace fs = std::filesystem;
@@ -16,6 +17,7 @@ namespace fs = std::filesystem;
 AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
   temp_ = target_;
   temp_ += fmt::format(".tmp-{}", static_cast<long>(::getpid()));
+  interrupt_slot_ = RegisterTemporary(temp_);
 }
 
 AtomicFile::~AtomicFile() {
@@ -23,6 +25,7 @@ AtomicFile::~AtomicFile() {
     std::error_code ec;
     fs::remove(temp_, ec);
   }
+  UnregisterTemporary(interrupt_slot_);
 }
 
 void AtomicFile::Commit() {
@@ -30,6 +33,8 @@ void AtomicFile::Commit() {
   fs::rename(temp_, target_, ec);
   if (ec) Fail("cannot write {}: {}", target_.string(), ec.message());
   committed_ = true;
+  UnregisterTemporary(interrupt_slot_);
+  interrupt_slot_ = -1;
 }
 
 void CheckWritable(const fs::path& path, const std::string& what) {

@@ -1,6 +1,8 @@
 #pragma once
 // Outputs are written to "<path>.tmp-<pid>" and renamed onto <path> only when
-// complete, so a failed run never leaves a half-written file behind.
+// complete, so a failed run never leaves a half-written file behind. The
+// temporary is registered with util/interrupt.h, so SIGINT or SIGTERM removes
+// it too.
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -21,6 +23,7 @@ class AtomicFile {
  private:
   std::filesystem::path target_, temp_;
   bool committed_ = false;
+  int interrupt_slot_ = -1;
 };
 
 // Checks that the directory of `path` exists and is writable; throws Error

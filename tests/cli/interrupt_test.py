@@ -1,0 +1,141 @@
+#!/usr/bin/python3
+"""SIGINT and SIGTERM during `grasptune generate` and `grasptune reproduce`
+leave no partial output, exit 130 / 143 with a message; a reproduce rerun
+with the same options reuses every finished run and gives the results of an
+uninterrupted run (timings aside).
+
+usage: interrupt_test.py GRASPTUNE HAND.glb WORK_DIR
+"""
+import filecmp
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+EXE, HAND, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
+failures = []
+shutil.rmtree(WORK, ignore_errors=True)
+os.makedirs(WORK)
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what, flush=True)
+    if not ok:
+        failures.append(what)
+
+
+def files_under(d):
+    out = []
+    for root, _, names in os.walk(d):
+        out += [os.path.relpath(os.path.join(root, n), d) for n in names]
+    return sorted(out)
+
+
+def temporaries(d):
+    return [f for f in files_under(d) if ".tmp-" in f]
+
+
+GEN = [EXE, "generate", "--hand", HAND, "--views=-80:40:80", "--actions", "10", "--frames", "40", "-q"]
+
+
+def generate_interrupted_while(what, sig, wait):
+    d = os.path.join(WORK, "generate-" + what)
+    os.makedirs(d)
+    out = os.path.join(d, "set.h5")
+    p = subprocess.Popen(GEN + ["-o", out], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    wait(p, d)
+    p.send_signal(sig)
+    stdout, stderr = p.communicate(timeout=60)
+    name = signal.Signals(sig).name
+    check(p.returncode == 128 + sig, f"generate, {name} while {what}: exit status {p.returncode} (want {128 + sig})")
+    check(("interrupted" if sig == signal.SIGINT else "terminated") in stderr and name in stderr,
+          f"generate, {name} while {what}: a message on stderr ({stderr.strip()!r})")
+    check(files_under(d) == [], f"generate, {name} while {what}: no file left ({files_under(d)})")
+
+
+def while_generating(p, d):
+    time.sleep(0.5)
+    check(p.poll() is None and files_under(d) == [], "generate still generating after 0.5 s (nothing written yet)")
+
+
+def while_writing(p, d):
+    deadline = time.time() + 120
+    while time.time() < deadline and p.poll() is None and not temporaries(d):
+        time.sleep(0.001)
+    check(p.poll() is None and len(temporaries(d)) == 1, f"generate caught writing its temporary ({files_under(d)})")
+
+
+generate_interrupted_while("generating", signal.SIGINT, while_generating)
+generate_interrupted_while("writing", signal.SIGTERM, while_writing)
+
+REPRODUCE = ["reproduce", "--hand", HAND, "--datasets", "paper", "--actions", "6", "--frames", "24",
+             "--views", "0,20,40", "--split", "2/1/3", "--components", "8", "--quick", "--repeats", "3", "--quiet"]
+
+
+def reproduce(name, extra=()):
+    """The command and its folder (its working directory, so that results.json
+    names the same relative data set file in every folder)."""
+    base = os.path.join(WORK, name)
+    os.makedirs(base, exist_ok=True)
+    return dict(args=[EXE] + REPRODUCE + ["--out", "out", "--cache", "cache"] + list(extra), cwd=base)
+
+
+def without_timings(path):
+    j = json.load(open(path))
+    j.pop("seconds")
+    for e in j["experiments"]:
+        for r in e["runs"]:
+            r.pop("seconds")
+    return j
+
+
+# The reference: one uninterrupted run.
+fresh = subprocess.run(**reproduce("fresh"), capture_output=True, text=True)
+check(fresh.returncode == 0, f"fresh reproduce exits 0 ({fresh.stderr[-500:]})")
+check("reused 0 runs" in fresh.stdout, "a fresh reproduce reuses nothing")
+
+# Interrupted after its first finished repeat.
+p = subprocess.Popen(**reproduce("resumed"), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+for line in p.stdout:
+    if " done in " in line:
+        p.send_signal(signal.SIGINT)
+        break
+rest, stderr = p.communicate(timeout=120)
+resumed = os.path.join(WORK, "resumed")
+check(p.returncode == 130, f"reproduce, SIGINT after the first repeat: exit status {p.returncode} (want 130)")
+check("interrupted (SIGINT)" in stderr, "reproduce, SIGINT: a message on stderr")
+check(temporaries(resumed) == [], f"reproduce, SIGINT: no temporary left ({temporaries(resumed)})")
+check(not os.path.exists(os.path.join(resumed, "out", "results.json")), "reproduce, SIGINT: no results.json")
+finished = [f for f in files_under(os.path.join(resumed, "cache")) if f.endswith(".run")]
+check(0 < len(finished) < 72, f"reproduce, SIGINT: some but not all of the 72 runs finished ({len(finished)})")
+
+# The rerun recomputes only what was not finished; a third reuses everything.
+again = subprocess.run(**reproduce("resumed"), capture_output=True, text=True)
+check(again.returncode == 0, f"resumed reproduce exits 0 ({again.stderr[-500:]})")
+check(f"reused {len(finished)} runs" in again.stdout, f"the rerun reuses the {len(finished)} finished runs")
+third = subprocess.run(**reproduce("resumed"), capture_output=True, text=True)
+check(third.returncode == 0 and "reused 72 runs" in third.stdout and "computed 0" in third.stdout,
+      "a third run reuses all 72 runs and computes none")
+
+ref = os.path.join(WORK, "fresh", "out")
+got = os.path.join(resumed, "out")
+check(without_timings(os.path.join(got, "results.json")) == without_timings(os.path.join(ref, "results.json")),
+      "results.json of the resumed run equals the fresh run's, timings aside")
+csvs = [f for f in files_under(ref) if f.endswith(".csv")]
+check(len(csvs) == 72 and files_under(got) == files_under(ref), "the same files as the fresh run")
+_, mismatch, errors = filecmp.cmpfiles(ref, got, csvs + [f for f in files_under(ref) if f.endswith(".png")],
+                                       shallow=False)
+check(mismatch == [] and errors == [], f"every CSV and picture byte for byte the fresh run's ({mismatch + errors})")
+
+# --fresh recomputes every run.
+forced = subprocess.run(**reproduce("resumed", ["--fresh"]), capture_output=True, text=True)
+check(forced.returncode == 0 and "reused 0 runs" in forced.stdout and "computed 72" in forced.stdout,
+      "--fresh recomputes every run")
+
+if failures:
+    print(f"{len(failures)} check(s) failed", file=sys.stderr)
+    sys.exit(1)
+shutil.rmtree(WORK, ignore_errors=True)
