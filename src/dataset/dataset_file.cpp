@@ -101,6 +101,7 @@ Dataset ReadDataset(const fs::path& path) {
   if (fs::is_directory(path, ec)) Fail("data set file '{}' is a directory", name);
   h5::SilenceErrors();
   if (H5Fis_hdf5(name.c_str()) <= 0) Fail("data set file '{}' is not an HDF5 file", name);
+  h5::CheckGlobalHeaps(name);  // before libhdf5 reads any string attribute
   h5::Handle file(H5Fopen(name.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file.valid()) Fail("cannot open data set file '{}' (damaged HDF5 file?)", name);
   const hid_t f = file.get();

@@ -1,5 +1,9 @@
 #include "dataset/hdf5_file.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -303,6 +307,66 @@ std::vector<std::string> ReadStrings(hid_t attr, const std::string& name, const 
   return out;
 }
 }  // namespace
+
+void CheckGlobalHeaps(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) Fail("HDF5 file '{}': cannot open it to check its global heap", path);
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    ::close(fd);
+    Fail("HDF5 file '{}': cannot read its size", path);
+  }
+  const size_t size = size_t(st.st_size);
+  if (size == 0) {
+    ::close(fd);
+    return;
+  }
+  void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+  ::close(fd);
+  if (map == MAP_FAILED) Fail("HDF5 file '{}': cannot map it to check its global heap", path);
+  struct Unmap {
+    void* p;
+    size_t n;
+    ~Unmap() { ::munmap(p, n); }
+  } unmap{map, size};
+  const auto* bytes = static_cast<const unsigned char*>(map);
+  auto u16 = [&](size_t at) { return uint64_t(bytes[at]) | uint64_t(bytes[at + 1]) << 8; };
+  auto u64 = [&](size_t at) {
+    uint64_t v = 0;
+    for (int i = 7; i >= 0; --i) v = v << 8 | bytes[at + size_t(i)];
+    return v;
+  };
+  // Collection: "GCOL", version 1, 3 reserved bytes, u64 size of the whole
+  // collection, then objects: u16 index (0: the free space, the last one),
+  // u16 reference count, 4 reserved bytes, u64 size, the data padded to 8.
+  constexpr size_t kHeader = 16, kObjectHeader = 16;
+  static const unsigned char kSignature[8] = {'G', 'C', 'O', 'L', 1, 0, 0, 0};
+  size_t at = 0;
+  while (at + kHeader <= size) {
+    const void* hit = ::memmem(bytes + at, size - at, kSignature, sizeof kSignature);
+    if (!hit) break;
+    const size_t start = size_t(static_cast<const unsigned char*>(hit) - bytes);
+    if (start + kHeader > size) Fail("HDF5 file '{}': global heap collection at offset {} is cut off", path, start);
+    const uint64_t length = u64(start + 8);
+    if (length < kHeader || length > size - start)
+      Fail("HDF5 file '{}': global heap collection at offset {} claims {} bytes, beyond the file's end ({} bytes)",
+           path, start, length, size);
+    const size_t end = start + size_t(length);
+    size_t p = start + kHeader;
+    while (p + kObjectHeader <= end) {
+      const uint64_t index = u16(p), object = u64(p + 8);
+      // The free space counts its own header; every other object's size is of its data.
+      const uint64_t room = end - p - (index == 0 ? 0 : kObjectHeader);
+      if (object > room || (index != 0 && (object + 7) / 8 * 8 > room))
+        Fail("HDF5 file '{}': global heap object {} at offset {} claims {} bytes, beyond its collection "
+             "(the strings of this file are damaged)",
+             path, index, p, object);
+      if (index == 0) break;  // the free space closes the collection
+      p += kObjectHeader + size_t((object + 7) / 8 * 8);
+    }
+    at = start + 1;
+  }
+}
 
 std::string ReadStringAttribute(hid_t obj, const std::string& name, const std::string& path) {
   Handle attr = OpenAttribute(obj, name, path);

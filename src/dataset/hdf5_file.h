@@ -75,6 +75,13 @@ void ReadArray(hid_t file, const std::string& name, hid_t mem_type, void* out,
 // through HDF5's own (single-threaded) pipeline.
 void ReadImages(hid_t file, const std::string& name, uint8_t* out, const std::string& path);
 bool HasAttribute(hid_t obj, const std::string& name);
+// Variable-length strings live in the file's global heap collections, and
+// libhdf5 1.10 copies a heap object by the size the file claims for it: a
+// crafted size overruns its buffers inside H5Aread. This checks every global
+// heap collection in the file at `path` (found by its "GCOL" signature)
+// against its own bounds and the file's, and throws Error naming the file and
+// the offset otherwise. Call it once per file before reading its strings.
+void CheckGlobalHeaps(const std::string& path);
 std::string ReadStringAttribute(hid_t obj, const std::string& name, const std::string& path);
 std::vector<std::string> ReadStringArrayAttribute(hid_t obj, const std::string& name,
                                                   const std::string& path);

@@ -401,3 +401,58 @@ const auto* const kCleanUp = ::testing::AddGlobalTestEnvironment(new CleanUp);
 
 }  // namespace
 }  // namespace grasptune
+
+namespace grasptune {
+namespace {
+
+// The offset of the first global heap collection (signature "GCOL", version 1).
+size_t FirstCollection(const std::string& bytes) {
+  return bytes.find(std::string("GCOL\x01\0\0\0", 8));
+}
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void Spit(const fs::path& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
+
+TEST(DatasetFile, FuzzedGlobalHeapIsAnErrorNotACrash) {
+  // Found by fuzz_hdf5: a string's global heap object claims about 2^64
+  // bytes; libhdf5 1.10 copied that many inside H5Aread.
+  const fs::path crash = fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/known-crashes/hdf5-vlen-string-global-heap.h5";
+  ASSERT_TRUE(fs::exists(crash));
+  std::string e = ErrorOf([&] { ReadDataset(crash); });
+  EXPECT_NE(e.find(crash.string()), std::string::npos) << e;
+  EXPECT_NE(e.find("global heap object"), std::string::npos) << e;
+}
+
+TEST(DatasetFile, DamagedGlobalHeapSizesAreErrors) {
+  const fs::path path = TempDir() / "heap.h5";
+  WriteDataset(path, MakeDataset(4, 8, 8, 3));
+  const std::string good = Slurp(path);
+  const size_t gcol = FirstCollection(good);
+  ASSERT_NE(gcol, std::string::npos) << "a data set keeps its strings in a global heap";
+  ASSERT_NO_THROW(ReadDataset(path));
+
+  // The first object's size (bytes 8..15 of its header) far beyond its collection.
+  std::string bad = good;
+  const size_t object = gcol + 16;
+  ASSERT_EQ(bad[object], 1);  // object index 1
+  for (int i = 0; i < 8; ++i) bad[object + 8 + size_t(i)] = char(0x7f);
+  Spit(path, bad);
+  std::string e = ErrorOf([&] { ReadDataset(path); });
+  EXPECT_NE(e.find("global heap object 1"), std::string::npos) << e;
+  EXPECT_NE(e.find(path.string()), std::string::npos) << e;
+
+  // The collection itself claiming more bytes than the file has.
+  bad = good;
+  for (int i = 0; i < 8; ++i) bad[gcol + 8 + size_t(i)] = char(i == 5 ? 1 : 0);  // 2^40 bytes
+  Spit(path, bad);
+  e = ErrorOf([&] { ReadDataset(path); });
+  EXPECT_NE(e.find("beyond the file's end"), std::string::npos) << e;
+  fs::remove(path);
+}
+
+}  // namespace
+}  // namespace grasptune
