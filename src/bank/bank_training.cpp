@@ -164,12 +164,9 @@ std::vector<Module> TrainModules(const std::vector<ModuleData>& data, const Bank
   long done = 0;
   // Biggest jobs first would balance better, but grid order keeps the schedule
   // simple; the result does not depend on it either way.
+  // A job's exception leaves through ParallelFor, its type and message intact.
   ParallelFor(long(jobs.size()), options.threads, [&](long j) {
-    try {
-      results[j] = RunJob(jobs[j], data[jobs[j].module], options);
-    } catch (const std::exception& e) {
-      Fail("bank training: {}", e.what());
-    }
+    results[j] = RunJob(jobs[j], data[jobs[j].module], options);
     std::lock_guard<std::mutex> lock(mu);
     ++done;
     if (progress) progress(done, long(jobs.size()));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "nn/mdn_core.h"
 #include "util/error.h"
 
 namespace grasptune {
@@ -85,12 +86,14 @@ CompiledModule::CompiledModule(const Module& m) {
   RowMatrixF out_w;
   Eigen::RowVectorXf out_b;
   FoldLayer(w, hidden_, rows, nullptr, nullptr, &out_w, &out_b);
-  // Only the mixing logits (rows 0..K) and the means (rows 2K..) are needed;
-  // the means get the target de-standardisation t = mean + scale * z folded in.
-  wl_ = out_w.leftCols(kernels_);
-  bl_ = out_b.head(kernels_);
-  wm_ = out_w.rightCols(kernels_ * kNumAngles);
-  bm_ = out_b.tail(kernels_ * kNumAngles);
+  // Only the mixing logits and the means are needed (the MDN's layout is
+  // MdnShape's); the means get the target de-standardisation t = mean +
+  // scale * z folded in.
+  const MdnShape shape{kernels_, kNumAngles, mdn.sigma_floor()};
+  wl_ = out_w.middleCols(shape.logit_row(0), kernels_);
+  bl_ = out_b.segment(shape.logit_row(0), kernels_);
+  wm_ = out_w.middleCols(shape.mean_row(0), kernels_ * kNumAngles);
+  bm_ = out_b.segment(shape.mean_row(0), kernels_ * kNumAngles);
   const Eigen::RowVectorXf tm = mdn.target_standardizer().mean.cast<float>();
   const Eigen::RowVectorXf ts = mdn.target_standardizer().scale.cast<float>();
   for (int k = 0; k < kernels_; ++k) {
@@ -130,9 +133,7 @@ void CompiledModule::Evaluate(const float* features, int n, float* poses, int po
     DenseRow(x, dims_, w1_, b1_, h);
     TanhRow(h, hidden_);
     DenseRow(h, hidden_, wl_, bl_, logits);
-    int best = 0;  // largest logit = largest mixing coefficient; first on ties
-    for (int k = 1; k < kernels_; ++k)
-      if (logits[k] > logits[best]) best = k;
+    const int best = MostProbableKernel(logits, kernels_);  // the rule of the double MDN
     // The mean of that kernel only: columns best*16 .. best*16+15 of wm_.
     float* t = poses + size_t(i) * pose_stride;
     const int c0 = best * kNumAngles;

@@ -2,6 +2,7 @@
 
 #include "features/image_checks.h"
 #include "util/error.h"
+#include "util/parallel.h"
 
 namespace grasptune {
 
@@ -15,9 +16,9 @@ RowMatrixXf HogPca::Descriptors(const Eigen::Ref<const RowMatrixXf>& images) con
     Fail("HOG-PCA: images have {} pixels, the extractor expects {} ({}x{})", images.cols(), input_dim(),
          hog_.width(), hog_.height());
   RowMatrixXf d(images.rows(), hog_.dim());
-  // Each row is independent, so the bytes do not depend on the thread count.
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index n = 0; n < images.rows(); ++n) hog_.Compute(images.row(n).data(), d.row(n).data());
+  // Each row is independent, so the bytes do not depend on the thread count;
+  // ParallelFor, the one parallel loop, carries an exception out of the team.
+  ParallelFor(long(images.rows()), 0, [&](long n) { hog_.Compute(images.row(n).data(), d.row(n).data()); });
   return d;
 }
 

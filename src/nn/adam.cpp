@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "nn/batching.h"
 #include "nn/optimizers.h"
 #include "nn/random.h"
 #include "nn/training_monitor.h"
@@ -20,12 +21,13 @@ TrainingSummary AdamOptimizer::Optimize(const DifferentiableFunction& f, Eigen::
   Eigen::VectorXd m = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n), g(n), w_prev;
   long long step = 0;
   const int batches = f.num_batches(options.batch_size);
+  std::vector<int> order;  // this run's shuffle of the samples, redrawn every epoch
   for (int it = 1; it <= options.max_iterations; ++it) {
     w_prev = w;
-    f.Shuffle(MixSeed(options.seed, static_cast<unsigned long long>(it)));
+    ShuffleOrder(order, f.num_samples(), MixSeed(options.seed, static_cast<unsigned long long>(it)));
     double epoch_loss = 0;
     for (int b = 0; b < batches; ++b) {
-      epoch_loss += f.EvaluateBatchWithGradient(w, b, options.batch_size, &g);
+      epoch_loss += f.EvaluateBatchWithGradient(w, order, b, options.batch_size, &g);
       ++step;
       m = kBeta1 * m + (1 - kBeta1) * g;
       v = kBeta2 * v + (1 - kBeta2) * g.cwiseAbs2();

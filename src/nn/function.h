@@ -3,6 +3,7 @@
 // parameter vector (the ensmallen pattern). Networks provide these over a data
 // set; optimizers never know which network they train.
 #include <Eigen/Core>
+#include <vector>
 
 namespace grasptune {
 
@@ -13,13 +14,16 @@ class DifferentiableFunction {
   virtual double Evaluate(const Eigen::VectorXd& w) const = 0;
   // Returns the loss and writes the gradient (resized to num_parameters()).
   virtual double EvaluateWithGradient(const Eigen::VectorXd& w, Eigen::VectorXd* gradient) const = 0;
-  // Mini-batch access for stochastic optimizers (Adam). Default: one batch.
+  // Mini-batch access for stochastic optimizers (Adam). The optimizer owns the
+  // order of the samples (a permutation of 0..num_samples()-1, or empty: their
+  // own order) and passes it in, so a function has no state that a const call
+  // changes and may be evaluated from several threads. Default: one batch.
+  virtual int num_samples() const { return 0; }
   virtual int num_batches(int /*batch_size*/) const { return 1; }
-  virtual double EvaluateBatchWithGradient(const Eigen::VectorXd& w, int /*batch*/,
-                                           int /*batch_size*/, Eigen::VectorXd* gradient) const {
+  virtual double EvaluateBatchWithGradient(const Eigen::VectorXd& w, const std::vector<int>& /*order*/,
+                                           int /*batch*/, int /*batch_size*/, Eigen::VectorXd* gradient) const {
     return EvaluateWithGradient(w, gradient);
   }
-  virtual void Shuffle(unsigned long long /*seed*/) const {}
 };
 
 struct GradientCheckResult {

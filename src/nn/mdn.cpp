@@ -46,18 +46,21 @@ void Mdn::Init(const Eigen::MatrixXd& standardized_targets, std::mt19937_64& rng
   double* w2 = w_.data() + hidden_ * (inputs_ + 1);
   for (int i = 0; i < m * hidden_; ++i) w2[i] *= kOutputWeightScale;
   double* b2 = w2 + m * hidden_;
+  const MdnShape shape{kernels_, outputs_, sigma_floor_};
   SphericalGmm g = FitSphericalGmm(standardized_targets, kernels_, kGmmIterations, rng);
   for (int j = 0; j < kernels_; ++j) {
-    b2[j] = std::log(g.priors[j]);
+    b2[shape.logit_row(j)] = std::log(g.priors[j]);
     const double width = std::sqrt(g.variances[j]);
     // Invert sigma = floor + exp(a); a kernel narrower than twice the floor
     // starts at twice the floor.
-    b2[kernels_ + j] = std::log(std::max(width - sigma_floor_, sigma_floor_));
-    for (int d = 0; d < outputs_; ++d) b2[2 * kernels_ + j * outputs_ + d] = g.centres(j, d);
+    b2[shape.width_row(j)] = std::log(std::max(width - sigma_floor_, sigma_floor_));
+    for (int d = 0; d < outputs_; ++d) b2[shape.mean_row(j) + d] = g.centres(j, d);
   }
 }
 
 namespace {
+
+MdnShape ShapeOf(const Mdn& m) { return {m.kernels(), m.outputs(), m.sigma_floor()}; }
 
 Eigen::MatrixXd Activations(const Mdn& mdn, const Eigen::MatrixXd& x) {
   if (mdn.kernels() == 0) Fail("MDN: predicting with an empty (untrained) network");
@@ -68,12 +71,9 @@ Eigen::MatrixXd Activations(const Mdn& mdn, const Eigen::MatrixXd& x) {
     Fail("MDN: standardizers are not fitted (train or load the network first)");
   MlpActivations act;
   Eigen::MatrixXd z = mdn.input_standardizer().Apply(x).transpose();
-  MlpForward({mdn.inputs(), mdn.hidden(), mdn.kernels() * (2 + mdn.outputs())},
-             mdn.parameters().data(), z, &act);
+  MdnForward(mdn.inputs(), mdn.hidden(), ShapeOf(mdn), mdn.parameters().data(), z, &act);
   return std::move(act.output);
 }
-
-MdnShape ShapeOf(const Mdn& m) { return {m.kernels(), m.outputs(), m.sigma_floor()}; }
 
 }  // namespace
 
@@ -83,7 +83,7 @@ Mixture Mdn::PredictMixture(const Eigen::MatrixXd& x) const {
   mix.priors = MdnPriors(ShapeOf(*this), y).transpose();
   mix.sigmas = MdnSigmas(ShapeOf(*this), y).transpose();
   for (int j = 0; j < kernels_; ++j)
-    mix.means.push_back(out_.Invert(y.middleRows(2 * kernels_ + j * outputs_, outputs_).transpose()));
+    mix.means.push_back(out_.Invert(y.middleRows(ShapeOf(*this).mean_row(j), outputs_).transpose()));
   return mix;
 }
 

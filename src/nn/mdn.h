@@ -10,6 +10,7 @@
 // widths live in standardised target space, where the kernels are spherical.
 #include <Eigen/Core>
 #include <random>
+#include <vector>
 
 #include "nn/function.h"
 #include "nn/mlp.h"  // TrainOptions
@@ -62,22 +63,30 @@ class Mdn {
   Standardizer in_, out_;
 };
 
+// The network's sizes as a loss needs them: the losses copy these from the
+// network they are built for and keep no reference to it.
+struct MdnSizes {
+  int inputs = 0, hidden = 0, kernels = 0, outputs = 0;
+  double sigma_floor = 0;
+  static MdnSizes Of(const Mdn& m) { return {m.inputs(), m.hidden(), m.kernels(), m.outputs(), m.sigma_floor()}; }
+};
+
 // Negative log-likelihood (summed) over standardised data, with log-sum-exp.
 class MdnLoss : public DifferentiableFunction {
  public:
   MdnLoss(const Mdn& model, Eigen::MatrixXd x, Eigen::MatrixXd t);
-  int num_parameters() const override;
+  int num_parameters() const override { return num_parameters_; }
   double Evaluate(const Eigen::VectorXd& w) const override;
   double EvaluateWithGradient(const Eigen::VectorXd& w, Eigen::VectorXd* g) const override;
+  int num_samples() const override { return int(x_.cols()); }
   int num_batches(int batch_size) const override;
-  double EvaluateBatchWithGradient(const Eigen::VectorXd& w, int batch, int batch_size,
-                                   Eigen::VectorXd* g) const override;
-  void Shuffle(unsigned long long seed) const override;
+  double EvaluateBatchWithGradient(const Eigen::VectorXd& w, const std::vector<int>& order, int batch,
+                                   int batch_size, Eigen::VectorXd* g) const override;
 
  private:
-  const Mdn& model_;
+  MdnSizes sizes_;
+  int num_parameters_ = 0;
   Eigen::MatrixXd x_, t_;
-  mutable std::vector<int> order_;
 };
 
 // Validation score for early stopping on the estimate itself: the mean over
@@ -88,13 +97,15 @@ class MdnLoss : public DifferentiableFunction {
 class MdnEstimateError : public DifferentiableFunction {
  public:
   MdnEstimateError(const Mdn& model, Eigen::MatrixXd x, Eigen::MatrixXd t);
-  int num_parameters() const override;
+  int num_parameters() const override { return num_parameters_; }
   double Evaluate(const Eigen::VectorXd& w) const override;
   double EvaluateWithGradient(const Eigen::VectorXd& w, Eigen::VectorXd* g) const override;
 
  private:
-  const Mdn& model_;
-  Eigen::MatrixXd x_, t_;  // samples as columns, standardised
+  MdnSizes sizes_;
+  int num_parameters_ = 0;
+  Eigen::VectorXd target_scale_;  // the model's, at construction
+  Eigen::MatrixXd x_, t_;         // samples as columns, standardised
 };
 
 // Sets the model's sigma floor from options, fits the standardizers, trains

@@ -4,6 +4,11 @@
 
 namespace grasptune {
 
+void MdnForward(int inputs, int hidden, const MdnShape& shape, const double* w, const Eigen::Ref<const Eigen::MatrixXd>& z,
+                MlpActivations* act) {
+  MlpForward({inputs, hidden, shape.rows()}, w, z, act);
+}
+
 Eigen::MatrixXd MdnPriors(const MdnShape& s, const Eigen::MatrixXd& y) {
   Eigen::ArrayXXd logits = y.topRows(s.kernels).array();
   Eigen::ArrayXXd e = (logits.rowwise() - logits.colwise().maxCoeff()).exp();
@@ -64,9 +69,8 @@ double MdnOutputLoss(const MdnShape& s, const Eigen::MatrixXd& y, const Eigen::M
 Eigen::MatrixXd MdnMostProbableMeans(const MdnShape& shape, const Eigen::MatrixXd& y) {
   Eigen::MatrixXd z(shape.outputs, y.cols());
   for (Eigen::Index n = 0; n < y.cols(); ++n) {
-    Eigen::Index best;
-    y.col(n).head(shape.kernels).maxCoeff(&best);
-    z.col(n) = y.col(n).segment(2 * shape.kernels + best * shape.outputs, shape.outputs);
+    const int best = MostProbableKernel(y.col(n).data() + shape.logit_row(0), shape.kernels);
+    z.col(n) = y.col(n).segment(shape.mean_row(best), shape.outputs);
   }
   return z;
 }

@@ -6,7 +6,8 @@
 
 namespace grasptune {
 
-MdnEstimateError::MdnEstimateError(const Mdn& model, Eigen::MatrixXd x, Eigen::MatrixXd t) : model_(model) {
+MdnEstimateError::MdnEstimateError(const Mdn& model, Eigen::MatrixXd x, Eigen::MatrixXd t)
+    : sizes_(MdnSizes::Of(model)), num_parameters_(model.num_parameters()) {
   if (x.rows() != t.rows()) Fail("MDN estimate error: {} input rows but {} target rows", x.rows(), t.rows());
   if (x.rows() == 0) Fail("MDN estimate error: no samples");
   if (x.cols() != model.inputs())
@@ -15,23 +16,21 @@ MdnEstimateError::MdnEstimateError(const Mdn& model, Eigen::MatrixXd x, Eigen::M
     Fail("MDN estimate error: targets have {} columns, the network has {} outputs", t.cols(), model.outputs());
   if (model.target_standardizer().scale.size() != model.outputs())
     Fail("MDN estimate error: the target standardizer is not fitted");
+  target_scale_ = model.target_standardizer().scale.transpose();
   x_ = x.transpose();
   t_ = t.transpose();
 }
 
-int MdnEstimateError::num_parameters() const { return model_.num_parameters(); }
-
 double MdnEstimateError::Evaluate(const Eigen::VectorXd& w) const {
-  GT_CHECK(w.size() == model_.num_parameters());
-  const MdnShape shape{model_.kernels(), model_.outputs(), model_.sigma_floor()};
+  GT_CHECK(w.size() == num_parameters_);
+  const MdnShape shape{sizes_.kernels, sizes_.outputs, sizes_.sigma_floor};
   SingleThreadedEigen single_threaded;
   thread_local MlpActivations act;
-  MlpForward({model_.inputs(), model_.hidden(), shape.rows()}, w.data(), x_, &act);
+  MdnForward(sizes_.inputs, sizes_.hidden, shape, w.data(), x_, &act);
   // Back to raw target units (a standardised difference times the column's
   // scale), so that early stopping ranks exactly as the grid selection does.
   const Eigen::MatrixXd diff = MdnMostProbableMeans(shape, act.output) - t_;
-  const Eigen::VectorXd scale = model_.target_standardizer().scale.transpose();
-  return (scale.asDiagonal() * diff).colwise().squaredNorm().mean();
+  return (target_scale_.asDiagonal() * diff).colwise().squaredNorm().mean();
 }
 
 double MdnEstimateError::EvaluateWithGradient(const Eigen::VectorXd&, Eigen::VectorXd*) const {

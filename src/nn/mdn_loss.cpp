@@ -8,24 +8,24 @@
 namespace grasptune {
 namespace {
 
-double Nll(const Mdn& m, const Eigen::VectorXd& w, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t,
-           Eigen::VectorXd* g) {
-  GT_CHECK(w.size() == m.num_parameters());
-  const std::vector<int> sizes{m.inputs(), m.hidden(), m.kernels() * (2 + m.outputs())};
-  const MdnShape shape{m.kernels(), m.outputs(), m.sigma_floor()};
+double Nll(const MdnSizes& m, int num_parameters, const Eigen::VectorXd& w, const Eigen::MatrixXd& x,
+           const Eigen::MatrixXd& t, Eigen::VectorXd* g) {
+  GT_CHECK(w.size() == num_parameters);
+  const MdnShape shape{m.kernels, m.outputs, m.sigma_floor};
   SingleThreadedEigen single_threaded;
   thread_local MlpActivations act;
   thread_local Eigen::MatrixXd dy;
-  MlpForward(sizes, w.data(), x, &act);
+  MdnForward(m.inputs, m.hidden, shape, w.data(), x, &act);
   if (!g) return MdnOutputLoss(shape, act.output, t, nullptr);
   const double loss = MdnOutputLoss(shape, act.output, t, &dy);
-  MlpBackward(sizes, w.data(), x, act, dy, g);
+  MlpBackward({m.inputs, m.hidden, shape.rows()}, w.data(), x, act, dy, g);
   return loss;
 }
 
 }  // namespace
 
-MdnLoss::MdnLoss(const Mdn& model, Eigen::MatrixXd x, Eigen::MatrixXd t) : model_(model) {
+MdnLoss::MdnLoss(const Mdn& model, Eigen::MatrixXd x, Eigen::MatrixXd t)
+    : sizes_(MdnSizes::Of(model)), num_parameters_(model.num_parameters()) {
   if (x.rows() != t.rows()) Fail("MDN loss: {} input rows but {} target rows", x.rows(), t.rows());
   if (x.cols() != model.inputs()) Fail("MDN loss: inputs have {} columns, the network expects {}", x.cols(), model.inputs());
   if (t.cols() != model.outputs()) Fail("MDN loss: targets have {} columns, the network has {} outputs", t.cols(), model.outputs());
@@ -34,21 +34,18 @@ MdnLoss::MdnLoss(const Mdn& model, Eigen::MatrixXd x, Eigen::MatrixXd t) : model
   t_ = t.transpose();
 }
 
-int MdnLoss::num_parameters() const { return model_.num_parameters(); }
-
-double MdnLoss::Evaluate(const Eigen::VectorXd& w) const { return Nll(model_, w, x_, t_, nullptr); }
+double MdnLoss::Evaluate(const Eigen::VectorXd& w) const { return Nll(sizes_, num_parameters_, w, x_, t_, nullptr); }
 
 double MdnLoss::EvaluateWithGradient(const Eigen::VectorXd& w, Eigen::VectorXd* g) const {
-  return Nll(model_, w, x_, t_, g);
+  return Nll(sizes_, num_parameters_, w, x_, t_, g);
 }
 
 int MdnLoss::num_batches(int batch_size) const { return NumBatches(int(x_.cols()), batch_size); }
 
-double MdnLoss::EvaluateBatchWithGradient(const Eigen::VectorXd& w, int batch, int batch_size,
-                                          Eigen::VectorXd* g) const {
-  return Nll(model_, w, GatherBatch(x_, order_, batch, batch_size), GatherBatch(t_, order_, batch, batch_size), g);
+double MdnLoss::EvaluateBatchWithGradient(const Eigen::VectorXd& w, const std::vector<int>& order, int batch,
+                                          int batch_size, Eigen::VectorXd* g) const {
+  return Nll(sizes_, num_parameters_, w, GatherBatch(x_, order, batch, batch_size),
+             GatherBatch(t_, order, batch, batch_size), g);
 }
-
-void MdnLoss::Shuffle(unsigned long long seed) const { ShuffleOrder(order_, int(x_.cols()), seed); }
 
 }  // namespace grasptune

@@ -45,19 +45,20 @@ class Mlp {
 class MlpLoss : public DifferentiableFunction {
  public:
   // x, t are already standardised (use the model's standardizers).
+  // The loss copies the network's layer sizes; it keeps no reference to it.
   MlpLoss(const Mlp& model, Eigen::MatrixXd x, Eigen::MatrixXd t);
-  int num_parameters() const override;
+  int num_parameters() const override { return num_parameters_; }
   double Evaluate(const Eigen::VectorXd& w) const override;
   double EvaluateWithGradient(const Eigen::VectorXd& w, Eigen::VectorXd* g) const override;
+  int num_samples() const override { return int(x_.cols()); }
   int num_batches(int batch_size) const override;
-  double EvaluateBatchWithGradient(const Eigen::VectorXd& w, int batch, int batch_size,
-                                   Eigen::VectorXd* g) const override;
-  void Shuffle(unsigned long long seed) const override;
+  double EvaluateBatchWithGradient(const Eigen::VectorXd& w, const std::vector<int>& order, int batch,
+                                   int batch_size, Eigen::VectorXd* g) const override;
 
  private:
-  const Mlp& model_;
+  std::vector<int> sizes_;
+  int num_parameters_ = 0;
   Eigen::MatrixXd x_, t_;
-  mutable std::vector<int> order_;
 };
 
 struct TrainOptions {

@@ -24,7 +24,8 @@ double SumOfSquares(const std::vector<int>& sizes, const Eigen::VectorXd& w, con
 
 }  // namespace
 
-MlpLoss::MlpLoss(const Mlp& model, Eigen::MatrixXd x, Eigen::MatrixXd t) : model_(model) {
+MlpLoss::MlpLoss(const Mlp& model, Eigen::MatrixXd x, Eigen::MatrixXd t)
+    : sizes_(model.layer_sizes()), num_parameters_(model.num_parameters()) {
   const auto& s = model.layer_sizes();
   if (s.empty()) Fail("MLP loss: the network has no layers");
   if (x.rows() != t.rows()) Fail("MLP loss: {} input rows but {} target rows", x.rows(), t.rows());
@@ -35,24 +36,18 @@ MlpLoss::MlpLoss(const Mlp& model, Eigen::MatrixXd x, Eigen::MatrixXd t) : model
   t_ = t.transpose();
 }
 
-int MlpLoss::num_parameters() const { return model_.num_parameters(); }
-
-double MlpLoss::Evaluate(const Eigen::VectorXd& w) const {
-  return SumOfSquares(model_.layer_sizes(), w, x_, t_, nullptr);
-}
+double MlpLoss::Evaluate(const Eigen::VectorXd& w) const { return SumOfSquares(sizes_, w, x_, t_, nullptr); }
 
 double MlpLoss::EvaluateWithGradient(const Eigen::VectorXd& w, Eigen::VectorXd* g) const {
-  return SumOfSquares(model_.layer_sizes(), w, x_, t_, g);
+  return SumOfSquares(sizes_, w, x_, t_, g);
 }
 
 int MlpLoss::num_batches(int batch_size) const { return NumBatches(int(x_.cols()), batch_size); }
 
-double MlpLoss::EvaluateBatchWithGradient(const Eigen::VectorXd& w, int batch, int batch_size,
-                                          Eigen::VectorXd* g) const {
-  return SumOfSquares(model_.layer_sizes(), w, GatherBatch(x_, order_, batch, batch_size),
-                      GatherBatch(t_, order_, batch, batch_size), g);
+double MlpLoss::EvaluateBatchWithGradient(const Eigen::VectorXd& w, const std::vector<int>& order, int batch,
+                                          int batch_size, Eigen::VectorXd* g) const {
+  return SumOfSquares(sizes_, w, GatherBatch(x_, order, batch, batch_size), GatherBatch(t_, order, batch, batch_size),
+                      g);
 }
-
-void MlpLoss::Shuffle(unsigned long long seed) const { ShuffleOrder(order_, int(x_.cols()), seed); }
 
 }  // namespace grasptune

@@ -53,10 +53,10 @@ double PenalizedFunction::EvaluateWithGradient(const Eigen::VectorXd& w, Eigen::
   return e + 0.5 * alpha_ * (mask_.array() * w.array().square()).sum();
 }
 
-double PenalizedFunction::EvaluateBatchWithGradient(const Eigen::VectorXd& w, int batch, int batch_size,
-                                                    Eigen::VectorXd* g) const {
+double PenalizedFunction::EvaluateBatchWithGradient(const Eigen::VectorXd& w, const std::vector<int>& order,
+                                                    int batch, int batch_size, Eigen::VectorXd* g) const {
   const double share = alpha_ / f_.num_batches(batch_size);
-  const double e = f_.EvaluateBatchWithGradient(w, batch, batch_size, g);
+  const double e = f_.EvaluateBatchWithGradient(w, order, batch, batch_size, g);
   g->array() += share * mask_.array() * w.array();
   return e + 0.5 * share * (mask_.array() * w.array().square()).sum();
 }

@@ -22,10 +22,10 @@ class PenalizedFunction : public DifferentiableFunction {
   int num_parameters() const override { return f_.num_parameters(); }
   double Evaluate(const Eigen::VectorXd& w) const override;
   double EvaluateWithGradient(const Eigen::VectorXd& w, Eigen::VectorXd* g) const override;
+  int num_samples() const override { return f_.num_samples(); }
   int num_batches(int batch_size) const override { return f_.num_batches(batch_size); }
-  double EvaluateBatchWithGradient(const Eigen::VectorXd& w, int batch, int batch_size,
-                                   Eigen::VectorXd* g) const override;
-  void Shuffle(unsigned long long seed) const override { f_.Shuffle(seed); }
+  double EvaluateBatchWithGradient(const Eigen::VectorXd& w, const std::vector<int>& order, int batch,
+                                   int batch_size, Eigen::VectorXd* g) const override;
 
  private:
   const DifferentiableFunction& f_;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "nn/batching.h"
 #include "nn/function.h"
 #include "nn/optimizer.h"
 #include "util/error.h"
@@ -64,13 +65,14 @@ TEST(Gradient, BatchesSumToTheFullGradient) {
   Eigen::MatrixXd t = RandomMatrix(10, 2, rng);
   mdn.Init(t, rng);
   MdnLoss loss(mdn, RandomMatrix(10, 2, rng), t);
-  loss.Shuffle(99);
+  std::vector<int> order;
+  ShuffleOrder(order, loss.num_samples(), 99);
   Eigen::VectorXd full, part, sum = Eigen::VectorXd::Zero(mdn.num_parameters());
   const double e = loss.EvaluateWithGradient(mdn.parameters(), &full);
   double e_sum = 0;
   ASSERT_EQ(loss.num_batches(4), 3);
   for (int b = 0; b < 3; ++b) {
-    e_sum += loss.EvaluateBatchWithGradient(mdn.parameters(), b, 4, &part);
+    e_sum += loss.EvaluateBatchWithGradient(mdn.parameters(), order, b, 4, &part);
     sum += part;
   }
   EXPECT_NEAR(e, e_sum, 1e-10 * std::abs(e));
