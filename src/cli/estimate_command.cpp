@@ -34,7 +34,8 @@ bool IsHdf5(const std::string& path) {
 
 void CheckSize(const std::string& name, int w, int h, int want_w, int want_h) {
   if (w != want_w || h != want_h)
-    Fail("input '{}' is {}x{}, the model was trained on {}x{} images", name, w, h, want_w, want_h);
+    Fail("input '{}' is {}x{}, the model was trained on {}x{} images (a data set must match; a PNG is fitted)", name,
+         w, h, want_w, want_h);
 }
 
 Inputs ReadInputs(const std::vector<std::string>& paths, int want_w, int want_h) {
@@ -46,8 +47,9 @@ Inputs ReadInputs(const std::vector<std::string>& paths, int want_w, int want_h)
       for (size_t i = 0; i < d.size(); ++i) in.names.push_back(fmt::format("{}[{}]", path, i));
       in.pixels.insert(in.pixels.end(), d.images.begin(), d.images.end());
     } else {
-      GrayImage g = ReadPngGray(path);
-      CheckSize(path, g.width, g.height, want_w, want_h);
+      // Any PNG: to 8-bit gray, then fitted to the model's size keeping the
+      // aspect ratio, padded with the renderer's black (util/image.h).
+      const GrayImage g = FitImage(ReadPngGray(path), want_w, want_h, 0);
       in.names.push_back(path);
       in.pixels.insert(in.pixels.end(), g.pixels.begin(), g.pixels.end());
     }

@@ -31,7 +31,21 @@ struct RgbImage {
 // Atomic writes (temporary name, then rename). Throw Error on failure.
 void WritePng(const std::filesystem::path& path, const GrayImage& image);
 void WritePng(const std::filesystem::path& path, const RgbImage& image);
-// Reads any PNG and converts it to 8-bit gray. Throws Error naming the file.
+// Reads any PNG (bit depth 1 to 16; gray, gray + alpha, RGB, RGBA or
+// palette, with or without a tRNS transparency chunk; interlaced or not) and
+// converts it to 8-bit gray without colour management: 16-bit samples are
+// scaled to 8 bits (rounded), gray = (77 R + 150 G + 29 B + 128) / 256 (the
+// integer Rec. 601 luma; a gray pixel keeps its value), and transparency is
+// composited onto black, the renderer's background: gray * alpha / 255,
+// rounded. Throws Error naming the file when it is not a readable PNG or is
+// larger than 16384 pixels on a side.
 GrayImage ReadPngGray(const std::filesystem::path& path);
+
+// `image` fitted into width x height keeping its aspect ratio: scaled by
+// s = min(width / w, height / h) with area averaging (each output pixel the
+// mean of the input area it covers, weighted by overlap), centred, and the
+// margins filled with `background`. An image already of that size comes back
+// unchanged. Throws Error for an empty image or size.
+GrayImage FitImage(const GrayImage& image, int width, int height, uint8_t background = 0);
 
 }  // namespace grasptune

@@ -140,7 +140,7 @@ TEST(StatsCommand, BadInputIsAnError) {
 // train -> estimate end to end on a tiny set: a right-sized PNG gives one CSV
 // row per image, the same on a second run; a wrongly sized image is an error
 // that names the input and leaves no CSV behind.
-TEST(EstimateCommand, TrainEstimateAndWrongImageSize) {
+TEST(EstimateCommand, TrainEstimateAnyPngAndWrongDataSetSize) {
   const fs::path data = Dir() / "est.h5", model = Dir() / "est.gtm";
   ASSERT_EQ(RunArgs({"generate", "-o", data.string(), "--classes", "PG,WH", "--views=0",
                      "--actions", "3", "--frames", "8", "--size", "24x33", "--supersample", "1",
@@ -160,10 +160,30 @@ TEST(EstimateCommand, TrainEstimateAndWrongImageSize) {
   EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 2);  // header + one image
   EXPECT_EQ(rows, ReadFile(csv2, "csv"));
 
-  const fs::path wrong = Dir() / "wrong.png", csv3 = Dir() / "c.csv";
-  WritePng(wrong, GrayImage(d.width + 1, d.height));
-  EXPECT_EQ(RunArgs({"estimate", model.string(), wrong.string(), "--csv", csv3.string()}), 1);
-  EXPECT_FALSE(fs::exists(csv3));
+  // Another size and colour: the frame doubled (each pixel a 2x2 block) and
+  // as RGB fits back to the same pixels, so to the same estimate.
+  RgbImage doubled(2 * d.width, 2 * d.height);
+  for (int y = 0; y < doubled.height; ++y)
+    for (int x = 0; x < doubled.width; ++x) {
+      uint8_t* p = doubled.at(x, y);
+      p[0] = p[1] = p[2] = frame.at(x / 2, y / 2);
+    }
+  const fs::path big = Dir() / "big.png", csv3 = Dir() / "c.csv";
+  WritePng(big, doubled);
+  ASSERT_EQ(RunArgs({"estimate", model.string(), big.string(), "--csv", csv3.string()}), 0);
+  std::string fitted = ReadFile(csv3, "csv");
+  const size_t at = fitted.find(big.string());
+  ASSERT_NE(at, std::string::npos);
+  fitted.replace(at, big.string().size(), png.string());
+  EXPECT_EQ(fitted, rows);
+
+  // A data set of another size is still an error, and leaves no output.
+  const fs::path other = Dir() / "other.h5", csv4 = Dir() / "d.csv";
+  ASSERT_EQ(RunArgs({"generate", "-o", other.string(), "--classes", "PG", "--views=0", "--actions", "1",
+                     "--frames", "3", "--size", "25x33", "--supersample", "1", "-q"}),
+            0);
+  EXPECT_EQ(RunArgs({"estimate", model.string(), other.string(), "--csv", csv4.string()}), 1);
+  EXPECT_FALSE(fs::exists(csv4));
   EXPECT_EQ(RunArgs({"estimate", data.string(), png.string()}), 1);  // not a model file
 }
 
