@@ -67,6 +67,18 @@ elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   add_compile_options(-march=x86-64-v3)
 endif()
 
+# No contraction of a * b + c into fused multiply-adds behind our back: GCC in
+# ISO mode (-std=c++20) does not contract, clang does by default, and the two
+# then round differently. With contraction off every compiler computes what
+# the source says, so clang builds (the sanitizer and fuzz builds) give GCC's
+# numbers: the closing of a digit onto its object (src/grasp/closing.cpp) is a
+# search whose outcome can flip on the last bit (Action.EveryClassTouches-
+# WithoutPenetrating failed under clang with a 22 mm gap). Where an FMA is
+# wanted it is written (std::fma, intrinsics), and those are unaffected.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_compile_options(-ffp-contract=off)
+endif()
+
 # The int16 projection kernels: one file per instruction set, each built for
 # just that set and chosen at run time (src/bank/projection_kernel_choice.h).
 # The 256-bit ones are kept free of AVX-512 even in a native build.

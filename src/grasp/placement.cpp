@@ -161,7 +161,14 @@ GraspObject PlaceObject(const HandModel& hand, const GraspClass& grasp, const Jo
     case Placement::kPalm: {
       if (grasp.shape == ObjectShape::kSphere) {
         // A ball on the palm normal at knuckle level.
-        obj.center = knuckles + Uniform(rng, -20, -5) * kMm * fingers + Uniform(rng, -6, 6) * kMm * across;
+        // The draws are named so that their order is the code's, not the
+        // compiler's: operands of + are unsequenced, and GCC drew these right
+        // to left where clang draws them left to right (the placements, and
+        // then the closing, differed between the two). The order kept is the
+        // one GCC used, so data sets keep their bytes.
+        const double d_across = Uniform(rng, -6, 6);
+        const double d_fingers = Uniform(rng, -20, -5);
+        obj.center = knuckles + d_fingers * kMm * fingers + d_across * kMm * across;
       } else {
         // A bar obliquely across the palm, along the main palm crease, which
         // runs from the index knuckle towards the heel of the little finger.
@@ -193,8 +200,12 @@ GraspObject PlaceObject(const HandModel& hand, const GraspClass& grasp, const Jo
       axis = Rotated(axis, u.cross(axis), Uniform(rng, -6, 6));
       obj.axis = axis.normalized();
       const Eigen::Vector3d side = u.cross(obj.axis);
-      obj.center = pinch + Uniform(rng, -2, 2) * kMm * u + Uniform(rng, -3, 3) * kMm * side +
-                   Uniform(rng, -6, 6) * kMm * obj.axis;
+      // Named draws in a fixed order (GCC's former right-to-left one; see the
+      // palm placement above).
+      const double d_axis = Uniform(rng, -6, 6);
+      const double d_side = Uniform(rng, -3, 3);
+      const double d_u = Uniform(rng, -2, 2);
+      obj.center = pinch + d_u * kMm * u + d_side * kMm * side + d_axis * kMm * obj.axis;
       break;
     }
     case Placement::kIndexSide: {
