@@ -69,12 +69,12 @@ endif()
 
 # No contraction of a * b + c into fused multiply-adds behind our back: GCC in
 # ISO mode (-std=c++20) does not contract, clang does by default, and the two
-# then round differently. With contraction off every compiler computes what
-# the source says, so clang builds (the sanitizer and fuzz builds) give GCC's
-# numbers: the closing of a digit onto its object (src/grasp/closing.cpp) is a
-# search whose outcome can flip on the last bit (Action.EveryClassTouches-
-# WithoutPenetrating failed under clang with a 22 mm gap). Where an FMA is
-# wanted it is written (std::fma, intrinsics), and those are unaffected.
+# then round differently. With contraction off both compute what the source
+# says, so a clang build (the sanitizer and fuzz builds) does the arithmetic
+# of the GCC build. Where an FMA is wanted it is written (std::fma,
+# intrinsics), and those are unaffected. (The clang-only contact failure was
+# not this but an unsequenced order of random draws, src/grasp/placement.cpp;
+# its test passes under clang with or without this flag.)
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   add_compile_options(-ffp-contract=off)
 endif()
