@@ -101,7 +101,7 @@ Dataset ReadDataset(const fs::path& path) {
   if (fs::is_directory(path, ec)) Fail("data set file '{}' is a directory", name);
   h5::SilenceErrors();
   if (H5Fis_hdf5(name.c_str()) <= 0) Fail("data set file '{}' is not an HDF5 file", name);
-  h5::CheckGlobalHeaps(name);  // before libhdf5 reads any string attribute
+  const h5::GlobalHeaps heaps = h5::CheckGlobalHeaps(name);  // before libhdf5 reads any string attribute
   h5::Handle file(H5Fopen(name.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file.valid()) Fail("cannot open data set file '{}' (damaged HDF5 file?)", name);
   const hid_t f = file.get();
@@ -180,15 +180,15 @@ Dataset ReadDataset(const fs::path& path) {
     }
     if (!h5::HasAttribute(f, "object_shape_names"))
       Fail("data set file '{}': object datasets without the 'object_shape_names' attribute", name);
-    d.object_shape_names = h5::ReadStringArrayAttribute(f, "object_shape_names", name);
+    d.object_shape_names = h5::ReadStringArrayAttribute(f, "object_shape_names", name, heaps);
   }
-  d.joint_names = h5::ReadStringArrayAttribute(f, "joint_names", name);
-  d.class_names = h5::ReadStringArrayAttribute(f, "class_names", name);
+  d.joint_names = h5::ReadStringArrayAttribute(f, "joint_names", name, heaps);
+  d.class_names = h5::ReadStringArrayAttribute(f, "class_names", name, heaps);
   if (h5::HasAttribute(f, "generator_options"))
-    d.generator_options_json = h5::ReadStringAttribute(f, "generator_options", name);
+    d.generator_options_json = h5::ReadStringAttribute(f, "generator_options", name, heaps);
   if (h5::HasAttribute(f, "seed")) d.seed = h5::ReadU64Attribute(f, "seed", name);
   if (h5::HasAttribute(f, "grasptune_version"))
-    d.version = h5::ReadStringAttribute(f, "grasptune_version", name);
+    d.version = h5::ReadStringAttribute(f, "grasptune_version", name, heaps);
   d.Validate(name);
   return d;
 }

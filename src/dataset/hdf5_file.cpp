@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <mutex>
 #include "util/error.h"
 #include "util/parallel.h"
 
@@ -281,7 +282,79 @@ Handle OpenAttribute(hid_t obj, const std::string& name, const std::string& path
 }
 
 // Reads string attribute elements whether stored variable- or fixed-length.
-std::vector<std::string> ReadStrings(hid_t attr, const std::string& name, const std::string& path) {
+// A soft conversion from a variable-length string to a 16-byte opaque type
+// that leaves the bytes as stored: H5Aread then hands back each element's
+// reference in the file's own form (u32 length, u64 collection address, u32
+// object index) without following it.
+constexpr char kRawReferenceTag[] = "grasptune raw vlen string reference";
+constexpr size_t kRawReferenceSize = 16;
+
+extern "C" herr_t KeepRawReferences(hid_t src, hid_t dst, H5T_cdata_t* cdata, size_t, size_t, size_t, void*, void*,
+                                    hid_t) {
+  if (cdata->command != H5T_CONV_INIT) return 0;  // converting is leaving the bytes; freeing has nothing to do
+  if (H5Tget_class(src) != H5T_STRING || H5Tis_variable_str(src) <= 0) return -1;
+  if (H5Tget_class(dst) != H5T_OPAQUE || H5Tget_size(dst) != kRawReferenceSize) return -1;
+  char* tag = H5Tget_tag(dst);
+  const bool ours = tag && std::strcmp(tag, kRawReferenceTag) == 0;
+  H5free_memory(tag);
+  if (!ours || H5Tget_size(src) != kRawReferenceSize) return -1;  // 8-byte addresses only
+  cdata->need_bkg = H5T_BKG_NO;
+  return 0;
+}
+
+hid_t RawReferenceType() {
+  static hid_t type = -1;
+  static std::once_flag once;
+  std::call_once(once, [] {
+    type = H5Tcreate(H5T_OPAQUE, kRawReferenceSize);
+    H5Tset_tag(type, kRawReferenceTag);
+    const hid_t vlen = H5Tcopy(H5T_C_S1);
+    H5Tset_size(vlen, H5T_VARIABLE);
+    H5Tregister(H5T_PERS_SOFT, "grasptune_raw_vlen_reference", vlen, type, KeepRawReferences);
+    H5Tclose(vlen);
+  });
+  return type;
+}
+
+uint64_t UserblockSize(hid_t obj, const std::string& path) {
+  Handle file = Check(H5Iget_file_id(obj), H5Fclose, "find the file of an attribute", path);
+  Handle plist = Check(H5Fget_create_plist(file.get()), H5Pclose, "read the file creation properties", path);
+  hsize_t size = 0;
+  CheckStatus(H5Pget_userblock(plist.get(), &size), "read the user block size", path);
+  return size;
+}
+
+// Every reference of a variable-length string attribute must name an object
+// that CheckGlobalHeaps found, no longer than the string length recorded
+// beside it (libhdf5 copies the object into a buffer of that length).
+void CheckReferences(hid_t attr, hssize_t n, const GlobalHeaps& heaps, const std::string& name,
+                     const std::string& path) {
+  std::vector<unsigned char> raw(size_t(n) * kRawReferenceSize);
+  CheckStatus(H5Aread(attr, RawReferenceType(), raw.data()), "read the references of attribute '" + name + "'", path);
+  const uint64_t base = UserblockSize(attr, path);
+  for (hssize_t i = 0; i < n; ++i) {
+    const unsigned char* p = raw.data() + size_t(i) * kRawReferenceSize;
+    uint32_t length = 0, index = 0;
+    uint64_t address = 0;
+    std::memcpy(&length, p, 4);  // little-endian in the file, as on every host grasptune builds for
+    std::memcpy(&address, p + 4, 8);
+    std::memcpy(&index, p + 12, 4);
+    if (address == 0) continue;  // a null string: libhdf5 reads nothing
+    const auto collection = heaps.collection_size.find(base + address);
+    const auto object = heaps.object_size.find({base + address, index});
+    if (collection == heaps.collection_size.end() || index == 0 || object == heaps.object_size.end())
+      Fail("data set file '{}': attribute '{}' string {} refers to global heap object {} at offset {}, which is not "
+           "there (the strings of this file are damaged)",
+           path, name, i, index, base + address);
+    if (object->second > length || length > collection->second)
+      Fail("data set file '{}': attribute '{}' string {} has length {} but its global heap object holds {} bytes "
+           "(the strings of this file are damaged)",
+           path, name, i, length, object->second);
+  }
+}
+
+std::vector<std::string> ReadStrings(hid_t attr, const std::string& name, const std::string& path,
+                                     const GlobalHeaps& heaps) {
   Handle ftype = Check(H5Aget_type(attr), H5Tclose, "read attribute type", path);
   if (H5Tget_class(ftype.get()) != H5T_STRING)
     Fail("data set file '{}': attribute '{}' is not a string", path, name);
@@ -289,7 +362,9 @@ std::vector<std::string> ReadStrings(hid_t attr, const std::string& name, const 
   const hssize_t n = H5Sget_simple_extent_npoints(space.get());
   if (n < 0) Fail("data set file '{}': cannot read attribute '{}'", path, name);
   std::vector<std::string> out;
+  if (n > (1 << 20)) Fail("data set file '{}': attribute '{}' holds {} strings", path, name, n);
   if (H5Tis_variable_str(ftype.get()) > 0) {
+    CheckReferences(attr, n, heaps, name, path);
     Handle mtype = VlenStringType(path);
     std::vector<char*> ptrs(size_t(n), nullptr);
     CheckStatus(H5Aread(attr, mtype.get(), ptrs.data()), "read attribute '" + name + "'", path);
@@ -308,7 +383,8 @@ std::vector<std::string> ReadStrings(hid_t attr, const std::string& name, const 
 }
 }  // namespace
 
-void CheckGlobalHeaps(const std::string& path) {
+GlobalHeaps CheckGlobalHeaps(const std::string& path) {
+  GlobalHeaps heaps;
   const int fd = ::open(path.c_str(), O_RDONLY);
   if (fd < 0) Fail("HDF5 file '{}': cannot open it to check its global heap", path);
   struct stat st {};
@@ -319,7 +395,7 @@ void CheckGlobalHeaps(const std::string& path) {
   const size_t size = size_t(st.st_size);
   if (size == 0) {
     ::close(fd);
-    return;
+    return heaps;
   }
   void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
   ::close(fd);
@@ -351,34 +427,48 @@ void CheckGlobalHeaps(const std::string& path) {
     if (length < kHeader || length > size - start)
       Fail("HDF5 file '{}': global heap collection at offset {} claims {} bytes, beyond the file's end ({} bytes)",
            path, start, length, size);
+    // The walk libhdf5 makes when it loads the collection: every object
+    // advances by its header and its data padded to 8, the free space
+    // (index 0) by its size, which counts its own header; the walk goes on
+    // after the free space, and a tail shorter than a header is free space.
+    // An object reaching past the collection, or a step shorter than a
+    // header (a zero-size free space would stop the walk from advancing:
+    // libhdf5 then loops forever), is refused.
     const size_t end = start + size_t(length);
+    heaps.collection_size[start] = length;
     size_t p = start + kHeader;
     while (p + kObjectHeader <= end) {
       const uint64_t index = u16(p), object = u64(p + 8);
-      // The free space counts its own header; every other object's size is of its data.
-      const uint64_t room = end - p - (index == 0 ? 0 : kObjectHeader);
-      if (object > room || (index != 0 && (object + 7) / 8 * 8 > room))
+      const uint64_t room = end - p;
+      const uint64_t step = index == 0 ? object : (object > room ? room + 1 : kObjectHeader + (object + 7) / 8 * 8);
+      if (step > room)
         Fail("HDF5 file '{}': global heap object {} at offset {} claims {} bytes, beyond its collection "
              "(the strings of this file are damaged)",
              path, index, p, object);
-      if (index == 0) break;  // the free space closes the collection
-      p += kObjectHeader + size_t((object + 7) / 8 * 8);
+      if (step < kObjectHeader)
+        Fail("HDF5 file '{}': global heap free space at offset {} of {} bytes, shorter than its own header "
+             "(the strings of this file are damaged)",
+             path, p, object);
+      if (index != 0) heaps.object_size[{start, uint32_t(index)}] = object;
+      p += size_t(step);
     }
     at = start + 1;
   }
+  return heaps;
 }
 
-std::string ReadStringAttribute(hid_t obj, const std::string& name, const std::string& path) {
+std::string ReadStringAttribute(hid_t obj, const std::string& name, const std::string& path,
+                                const GlobalHeaps& heaps) {
   Handle attr = OpenAttribute(obj, name, path);
-  auto v = ReadStrings(attr.get(), name, path);
+  auto v = ReadStrings(attr.get(), name, path, heaps);
   if (v.size() != 1) Fail("data set file '{}': attribute '{}' is not a single string", path, name);
   return v[0];
 }
 
-std::vector<std::string> ReadStringArrayAttribute(hid_t obj, const std::string& name,
-                                                  const std::string& path) {
+std::vector<std::string> ReadStringArrayAttribute(hid_t obj, const std::string& name, const std::string& path,
+                                                  const GlobalHeaps& heaps) {
   Handle attr = OpenAttribute(obj, name, path);
-  return ReadStrings(attr.get(), name, path);
+  return ReadStrings(attr.get(), name, path, heaps);
 }
 
 uint64_t ReadU64Attribute(hid_t obj, const std::string& name, const std::string& path) {

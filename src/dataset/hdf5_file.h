@@ -5,6 +5,7 @@
 #include <hdf5.h>
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -76,15 +77,23 @@ void ReadArray(hid_t file, const std::string& name, hid_t mem_type, void* out,
 void ReadImages(hid_t file, const std::string& name, uint8_t* out, const std::string& path);
 bool HasAttribute(hid_t obj, const std::string& name);
 // Variable-length strings live in the file's global heap collections, and
-// libhdf5 1.10 copies a heap object by the size the file claims for it: a
-// crafted size overruns its buffers inside H5Aread. This checks every global
-// heap collection in the file at `path` (found by its "GCOL" signature)
-// against its own bounds and the file's, and throws Error naming the file and
-// the offset otherwise. Call it once per file before reading its strings.
-void CheckGlobalHeaps(const std::string& path);
-std::string ReadStringAttribute(hid_t obj, const std::string& name, const std::string& path);
-std::vector<std::string> ReadStringArrayAttribute(hid_t obj, const std::string& name,
-                                                  const std::string& path);
+// libhdf5 1.10 trusts what the file says of them: a crafted object size
+// overruns its buffers, a zero-size free space hangs its walk of the
+// collection, and a reference to an object that is not there is read anyway
+// (all inside H5Aread). CheckGlobalHeaps walks every collection of the file
+// at `path` (found by its "GCOL" signature) as libhdf5 would, refuses one
+// that leaves its own bounds or the file's, and returns the objects found;
+// the string readers then check each of an attribute's references (read raw,
+// before libhdf5 follows them) against that table. Errors name the file.
+struct GlobalHeaps {
+  std::map<uint64_t, uint64_t> collection_size;                   // file offset -> bytes
+  std::map<std::pair<uint64_t, uint32_t>, uint64_t> object_size;  // (offset, index) -> bytes
+};
+GlobalHeaps CheckGlobalHeaps(const std::string& path);
+std::string ReadStringAttribute(hid_t obj, const std::string& name, const std::string& path,
+                                const GlobalHeaps& heaps);
+std::vector<std::string> ReadStringArrayAttribute(hid_t obj, const std::string& name, const std::string& path,
+                                                  const GlobalHeaps& heaps);
 uint64_t ReadU64Attribute(hid_t obj, const std::string& name, const std::string& path);
 
 }  // namespace grasptune::h5

@@ -427,6 +427,53 @@ TEST(DatasetFile, FuzzedGlobalHeapIsAnErrorNotACrash) {
   EXPECT_NE(e.find("global heap object"), std::string::npos) << e;
 }
 
+TEST(DatasetFile, FuzzedZeroSizeFreeSpaceIsAnErrorNotAHang) {
+  // Found by fuzz_hdf5 once the first was guarded: a free-space object of
+  // size 0 in the global heap, on which libhdf5's walk of the collection
+  // never advances (H5HG_read never returned).
+  const fs::path hang = fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/known-crashes/hdf5-global-heap-zero-free-space.h5";
+  ASSERT_TRUE(fs::exists(hang));
+  std::string e = ErrorOf([&] { ReadDataset(hang); });
+  EXPECT_NE(e.find(hang.string()), std::string::npos) << e;
+  EXPECT_NE(e.find("shorter than its own header"), std::string::npos) << e;
+}
+
+TEST(DatasetFile, FuzzedReferenceToAMissingHeapObjectIsAnError) {
+  // Found by fuzz_hdf5 next: sound collections, but a string's reference
+  // names an object that is not there; libhdf5 followed it (SEGV in H5HG_read).
+  const fs::path bad = fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/known-crashes/hdf5-vlen-reference-to-missing-object.h5";
+  ASSERT_TRUE(fs::exists(bad));
+  std::string e = ErrorOf([&] { ReadDataset(bad); });
+  EXPECT_NE(e.find(bad.string()), std::string::npos) << e;
+  EXPECT_NE(e.find("global heap object"), std::string::npos) << e;
+}
+
+TEST(DatasetFile, StringReferencesMustMatchTheirHeapObjects) {
+  // A valid file whose first string's heap object is made longer than the
+  // length its reference records (still inside the collection): libhdf5
+  // would copy the longer object into the shorter buffer.
+  const fs::path path = TempDir() / "refs.h5";
+  WriteDataset(path, MakeDataset(4, 8, 8, 5));
+  std::string bytes = Slurp(path);
+  const size_t gcol = FirstCollection(bytes);
+  ASSERT_NE(gcol, std::string::npos);
+  // The first object whose padding has room for one more byte.
+  size_t object = gcol + 16;
+  for (;;) {
+    const unsigned index = uint8_t(bytes[object]) | unsigned(uint8_t(bytes[object + 1])) << 8;
+    const unsigned size = uint8_t(bytes[object + 8]);  // names are short: one byte of the u64
+    ASSERT_NE(index, 0u) << "no string object of a suitable length";
+    if (size % 8 != 0 && size % 8 != 7) break;
+    object += 16 + (size + 7) / 8 * 8;
+  }
+  bytes[object + 8] = char(uint8_t(bytes[object + 8]) + 1);
+  Spit(path, bytes);
+  const std::string e = ErrorOf([&] { ReadDataset(path); });
+  EXPECT_NE(e.find("has length"), std::string::npos) << e;
+  EXPECT_NE(e.find(path.string()), std::string::npos) << e;
+  fs::remove(path);
+}
+
 TEST(DatasetFile, DamagedGlobalHeapSizesAreErrors) {
   const fs::path path = TempDir() / "heap.h5";
   WriteDataset(path, MakeDataset(4, 8, 8, 3));
