@@ -39,13 +39,16 @@ def temporaries(d):
 
 
 GEN = [EXE, "generate", "--hand", HAND, "--views=-80:40:80", "--actions", "10", "--frames", "40", "-q"]
+# Big enough to be still generating after 0.5 s on an idle machine (12,000
+# frames; about 8,700 frames/s on 2 idle cores); it is stopped then anyway.
+GEN_BIG = [EXE, "generate", "--hand", HAND, "--views=-80:40:80", "--actions", "20", "--frames", "100", "-q"]
 
 
-def generate_interrupted_while(what, sig, wait):
+def generate_interrupted_while(what, sig, wait, command=GEN):
     d = os.path.join(WORK, "generate-" + what)
     os.makedirs(d)
     out = os.path.join(d, "set.h5")
-    p = subprocess.Popen(GEN + ["-o", out], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    p = subprocess.Popen(command + ["-o", out], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     wait(p, d)
     p.send_signal(sig)
     stdout, stderr = p.communicate(timeout=60)
@@ -68,7 +71,7 @@ def while_writing(p, d):
     check(p.poll() is None and len(temporaries(d)) == 1, f"generate caught writing its temporary ({files_under(d)})")
 
 
-generate_interrupted_while("generating", signal.SIGINT, while_generating)
+generate_interrupted_while("generating", signal.SIGINT, while_generating, GEN_BIG)
 generate_interrupted_while("writing", signal.SIGTERM, while_writing)
 
 REPRODUCE = ["reproduce", "--hand", HAND, "--datasets", "paper", "--actions", "6", "--frames", "24",
