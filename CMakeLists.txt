@@ -72,6 +72,18 @@ elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   add_compile_options(-march=x86-64-v3)
 endif()
 
+# No contraction of a * b + c into fused multiply-adds behind our back: GCC in
+# ISO mode (-std=c++20) does not contract, clang does by default, and the two
+# then round differently. With contraction off both compute what the source
+# says, so a clang build (the sanitizer and fuzz builds) does the arithmetic
+# of the GCC build. Where an FMA is wanted it is written (std::fma,
+# intrinsics), and those are unaffected. (The clang-only contact failure was
+# not this but an unsequenced order of random draws, src/grasp/placement.cpp;
+# its test passes under clang with or without this flag.)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_compile_options(-ffp-contract=off)
+endif()
+
 # The int16 projection kernels: one file per instruction set, each built for
 # just that set and chosen at run time (src/bank/projection_kernel_choice.h).
 # The 256-bit ones are kept free of AVX-512 even in a native build.
@@ -220,6 +232,13 @@ if(GRASPTUNE_TESTS)
                    $<IF:$<BOOL:${GRASPTUNE_PYTHON}>,${GRASPTUNE_PYTHON_EXECUTABLE},none> "${GRASPTUNE_PYTHON_INSTALL_DIR}")
   set_tests_properties(installed_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
+
+# SIGINT and SIGTERM during generate and reproduce leave no partial output; a
+# reproduce rerun reuses the finished runs and equals an uninterrupted run.
+add_test(NAME cli_interrupt_and_reuse
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/cli/interrupt_test.py $<TARGET_FILE:grasptune>
+                 ${CMAKE_SOURCE_DIR}/data/hand/right.glb ${CMAKE_BINARY_DIR}/test-interrupt)
+set_tests_properties(cli_interrupt_and_reuse PROPERTIES TIMEOUT 300)
 
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*_bench.cpp)
 if(bench_srcs AND GRASPTUNE_TESTS)
