@@ -2,6 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bank/module_bank.h"
+#include "hand/angles.h"
 #include "bank/training_json.h"
 #include "util/archive.h"
 #include "util/atomic_file.h"
@@ -12,7 +13,7 @@ namespace grasptune {
 namespace {
 
 // Bumped whenever the fields below change; older files are refused by name.
-constexpr int64_t kBankFormat = 2;  // 2: the inverse model's linear skip path
+constexpr int64_t kBankFormat = 3;  // 2: the inverse model's linear skip path; 3: its pose range
 constexpr int64_t kMaxModules = 100000;
 
 }  // namespace
@@ -31,6 +32,8 @@ std::string ModuleBank::SaveToBytes() const {
     c.F64("azimuth_deg", m.key.azimuth_deg);
     c.F64("elevation_deg", m.key.elevation_deg);
     m.skip.Save(c, "skip");
+    c.MatrixD("pose_min", m.pose_min);
+    c.MatrixD("pose_max", m.pose_max);
     m.inverse.Save(c);
     m.forward.Save(c);
     c.Str("selection", SelectionToJson(m.selection).dump());
@@ -71,6 +74,11 @@ ModuleBank ModuleBank::LoadFromBytes(const std::string& bytes, const std::string
     m.key.azimuth_deg = c.F64("azimuth_deg");
     m.key.elevation_deg = c.F64("elevation_deg");
     m.skip.Load(c, "skip");
+    m.pose_min = c.MatrixD("pose_min");
+    m.pose_max = c.MatrixD("pose_max");
+    if (m.pose_min.size() != m.pose_max.size() || (m.pose_min.size() && (m.pose_min.rows() != 1 || m.pose_min.cols() != kNumAngles)) ||
+        !m.pose_min.allFinite() || !m.pose_max.allFinite() || (m.pose_min.array() > m.pose_max.array()).any())
+      Fail("model file '{}': module {} has an invalid pose range", source, m.key.Label());
     m.inverse = Mdn::Load(c);
     m.forward = Mlp::Load(c);
     if (!m.skip.empty() && (m.skip.inputs() != m.inverse.inputs() || m.skip.outputs() != m.inverse.outputs()))

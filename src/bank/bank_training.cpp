@@ -258,6 +258,10 @@ std::vector<Module> TrainModules(const std::vector<ModuleData>& data, const Bank
   for (size_t m = 0; m < data.size(); ++m) {
     modules[m].key = data[m].key;
     modules[m].skip = skips[m];
+    if (!skips[m].empty()) {
+      modules[m].pose_min = data[m].t_train.colwise().minCoeff();
+      modules[m].pose_max = data[m].t_train.colwise().maxCoeff();
+    }
     modules[m].selection.train_frames = int(data[m].x_train.rows());
     modules[m].selection.validation_frames = int(data[m].x_val.rows());
   }

@@ -109,6 +109,10 @@ CompiledModule::CompiledModule(const Module& m) {
       Fail("module {}: skip path is {} -> {}, expected {} -> {}", name, m.skip.inputs(), m.skip.outputs(), dims_,
            kNumAngles);
     skip_ = m.skip.w.cast<float>();
+    if (m.pose_min.size() == kNumAngles) {
+      pose_min_ = m.pose_min.cast<float>();
+      pose_max_ = m.pose_max.cast<float>();
+    }
     const Eigen::RowVectorXf offset = (m.skip.t_mean - m.skip.x_mean * m.skip.w).cast<float>();
     for (int k = 0; k < kernels_; ++k) bm_.segment(k * kNumAngles, kNumAngles) += offset;
   }
@@ -158,6 +162,8 @@ void CompiledModule::Evaluate(const float* features, int n, float* poses, int po
       const float* sd = skip_.data() + size_t(d) * kNumAngles;
       for (int a = 0; a < kNumAngles; ++a) t[a] = std::fma(xd, sd[a], t[a]);
     }
+    if (pose_min_.size())
+      for (int a = 0; a < kNumAngles; ++a) t[a] = std::min(std::max(t[a], pose_min_[a]), pose_max_[a]);
     DenseRow(t, kNumAngles, f1_, c1_, fh);
     TanhRow(fh, forward_hidden_);
     DenseRow(fh, forward_hidden_, f2_, c2_, y);

@@ -36,6 +36,7 @@ class CompiledModule {
   int dims_ = 0, hidden_ = 0, kernels_ = 0, forward_hidden_ = 0;
   RowMatrixF w1_, wl_, wm_, f1_, f2_;  // D x H, H x K, H x (16 K), 16 x L, L x D
   RowMatrixF skip_;                    // D x 16, or empty without a skip path
+  Eigen::RowVectorXf pose_min_, pose_max_;  // the candidates' clamp (empty: none)
   Eigen::RowVectorXf b1_, bl_, bm_, c1_, c2_;
 };
 

@@ -15,6 +15,9 @@ std::string ModuleKey::Label() const {
 Eigen::MatrixXd ModuleCandidates(const Module& m, const Eigen::MatrixXd& x) {
   Eigen::MatrixXd t = m.inverse.PredictMostProbable(x);
   if (!m.skip.empty()) t += m.skip.Apply(x);
+  if (m.pose_min.size() == t.cols())
+    for (Eigen::Index i = 0; i < t.rows(); ++i)
+      t.row(i) = t.row(i).cwiseMax(m.pose_min).cwiseMin(m.pose_max);
   return t;
 }
 

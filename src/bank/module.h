@@ -45,12 +45,18 @@ struct Module {
   // the MDN then models the residual t - skip(x)); the MDN's alone otherwise.
   LinearMap skip;
   Mdn inverse;
+  // Each candidate angle is clamped to [pose_min, pose_max] (1 x 16, the
+  // range of the module's training poses) when these are set: a linear skip
+  // path extrapolates without bound on features unlike its training frames
+  // (an unseen view); the MDN's means alone stay near its training targets.
+  Eigen::RowVectorXd pose_min, pose_max;
   Mlp forward;  // joint angles (16) -> features (D)
   ModuleSelection selection;
 };
 
 // The module's candidate poses (N x 16, degrees) for raw features x (N x D):
-// the mean of the most probable kernel of the inverse model.
+// the mean of the most probable kernel of the inverse model, clamped to the
+// module's pose range.
 Eigen::MatrixXd ModuleCandidates(const Module& m, const Eigen::MatrixXd& x);
 
 }  // namespace grasptune

@@ -8,8 +8,24 @@
 
 namespace grasptune {
 
-MixtureMoments ComputeMixtureMoments(const Mdn& mdn, const Eigen::MatrixXd& x) {
-  const Mixture mix = mdn.PredictMixture(x);
+namespace {
+
+// Kernel means as the module's candidates: skip(x) added, clamped to the pose range.
+void ModuleMeans(const Module& module, const Eigen::MatrixXd& x, Mixture* mix) {
+  if (!module.skip.empty()) {
+    const Eigen::MatrixXd shift = module.skip.Apply(x);
+    for (auto& m : mix->means) m += shift;
+  }
+  if (module.pose_min.size() == kNumAngles)
+    for (auto& m : mix->means)
+      for (Eigen::Index i = 0; i < m.rows(); ++i) m.row(i) = m.row(i).cwiseMax(module.pose_min).cwiseMin(module.pose_max);
+}
+
+}  // namespace
+
+MixtureMoments ComputeMixtureMoments(const Mdn& mdn, const Eigen::MatrixXd& x, const Module* module) {
+  Mixture mix = mdn.PredictMixture(x);
+  if (module) ModuleMeans(*module, x, &mix);
   const Eigen::RowVectorXd& scale = mdn.target_standardizer().scale;
   const int n = int(x.rows()), k = mdn.kernels(), dof = mdn.outputs();
   MixtureMoments m;
@@ -59,14 +75,11 @@ EstimateUncertainty ComputeUncertainty(const ModuleBank& bank, const Estimates& 
     const Mdn& mdn = module.inverse;
     Eigen::MatrixXd x(rows.size(), e.features.cols());
     for (size_t r = 0; r < rows.size(); ++r) x.row(r) = e.features.row(rows[r]).cast<double>();
-    const MixtureMoments m = ComputeMixtureMoments(mdn, x);
-    // The widths and the mixture's spread do not depend on the skip path (it
-    // shifts every kernel's mean by the same skip(x)); the means do.
+    const MixtureMoments m = ComputeMixtureMoments(mdn, x, &module);
     Mixture mix;
-    Eigen::MatrixXd shift;
     if (with_mixture) {
       mix = mdn.PredictMixture(x);
-      shift = module.skip.empty() ? Eigen::MatrixXd::Zero(x.rows(), kNumAngles) : module.skip.Apply(x);
+      ModuleMeans(module, x, &mix);
     }
     const Eigen::RowVectorXd& scale = mdn.target_standardizer().scale;
     for (size_t r = 0; r < rows.size(); ++r) {
@@ -78,7 +91,7 @@ EstimateUncertainty ComputeUncertainty(const ModuleBank& bank, const Estimates& 
         u.priors[size_t(i) * kmax + j] = float(mix.priors(r, j));
         for (int d = 0; d < kNumAngles; ++d) {
           const size_t at = (size_t(i) * kmax + j) * kNumAngles + d;
-          u.means[at] = float(mix.means[j](r, d) + shift(r, d));
+          u.means[at] = float(mix.means[j](r, d));
           u.sds[at] = float(mix.sigmas(r, j) * scale[d]);
         }
       }

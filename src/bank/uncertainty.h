@@ -24,7 +24,9 @@ struct MixtureMoments {
   std::vector<int> most_probable;  // N, the kernel of highest prior
 };
 // x: raw inputs, N x mdn.inputs().
-MixtureMoments ComputeMixtureMoments(const Mdn& mdn, const Eigen::MatrixXd& x);
+// With a module, each kernel's mean is the module's (the skip path added,
+// clamped to its pose range), as the estimate is.
+MixtureMoments ComputeMixtureMoments(const Mdn& mdn, const Eigen::MatrixXd& x, const Module* module = nullptr);
 
 class ModuleBank;
 struct Estimates;

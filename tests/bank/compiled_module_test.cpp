@@ -75,6 +75,24 @@ TEST(CompiledModule, LinearSkipPathMatchesModuleCandidates) {
     const double e = (xr.row(i) - back.row(i)).squaredNorm();
     EXPECT_NEAR(err[i], e, 1e-3 * (1 + e)) << i;
   }
+  // A pose range narrower than the candidates: every angle clamped into it,
+  // the same in both evaluators.
+  m.pose_min = t.colwise().mean().array() - 5;
+  m.pose_max = t.colwise().mean().array() + 5;
+  CompiledModule clamped(m);
+  clamped.Evaluate(xf.data(), n, poses.data(), kNumAngles, err.data(), 1, s);
+  const Eigen::MatrixXd tc = ModuleCandidates(m, xr);
+  int at_bound = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < kNumAngles; ++j) {
+      EXPECT_GE(tc(i, j), m.pose_min[j]);
+      EXPECT_LE(tc(i, j), m.pose_max[j]);
+      at_bound += tc(i, j) == m.pose_min[j] || tc(i, j) == m.pose_max[j];
+      EXPECT_NEAR(poses(i, j), tc(i, j), 1e-3 * (1 + std::abs(tc(i, j)))) << i;
+    }
+  EXPECT_GT(at_bound, n);  // the clamp did act
+  m.pose_min.resize(0);
+  m.pose_max.resize(0);
   m.skip.w.resize(d - 1, kNumAngles);  // a skip path for other features
   m.skip.w.setZero();
   m.skip.x_mean.setZero(d - 1);

@@ -300,8 +300,10 @@ TEST(BankTraining, LinearSkipPathCapturesALinearMapping) {
   data[0].key = {"PG", 0, 0};
   make(200, &data[0].x_train, &data[0].t_train);
   make(100, &data[0].x_val, &data[0].t_val);
-  Eigen::MatrixXd x_test, t_test;
-  make(100, &x_test, &t_test);
+  // Test features inside the training range (candidates are clamped to the
+  // training poses' range).
+  Eigen::MatrixXd x_test = 0.5 * Eigen::MatrixXd::NullaryExpr(100, 5, [&] { return g(rng); });
+  Eigen::MatrixXd t_test = (x_test * a).array() + 40;
   BankTrainOptions o = SmallGrid();
   o.mdn.optimizer_options.max_iterations = 30;
   auto mse = [&](const Module& m) { return (ModuleCandidates(m, x_test) - t_test).rowwise().squaredNorm().mean(); };
