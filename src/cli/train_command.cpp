@@ -15,7 +15,7 @@ namespace {
 
 struct TrainArgs {
   std::string data, output, classes = "PG,WH", views = "0", split = "5/5/10", mdn_hidden, mdn_kernels, mlp_hidden, mdn_optimizer,
-      mdn_select, preset = "best";
+      mdn_select, mdn_skip, preset = "best";
   double elevation = 0;
   uint64_t seed = 1;
   int components = 30, threads = 0;
@@ -56,6 +56,16 @@ void RunTrain(const TrainArgs& a) {
       Fail("--mdn-select: expected 'estimate' or 'likelihood', got '{}'", a.mdn_select);
     spec.train.select_mdn_by_estimate = a.mdn_select == "estimate";
   }
+  if (!a.mdn_skip.empty()) {
+    try {
+      spec.train.mdn_skip = SkipPathFromString(a.mdn_skip);
+    } catch (const Error& e) {
+      Fail("--mdn-skip: {}", e.what());
+    }
+    // The MDN alone needs the longer patience (as preset paper has it).
+    if (spec.train.mdn_skip == SkipPath::kNone && a.mdn_patience < 0)
+      spec.train.mdn.optimizer_options.patience = kLongMdnPatience;
+  }
   std::string why;
   if (!spec.IsValid(&why)) Fail("train: {}", why);
   CheckWritable(a.output, "model file");
@@ -86,9 +96,9 @@ void AddTrainCommand(CLI::App& app) {
   const BankTrainOptions defaults;
   CLI::App* cmd = app.add_subcommand(
       "train",
-      "Train the action-tuned module bank: PCA features fitted on the training frames, then per\n"
-      "(class, view) an inverse MDN (grid H in {5,7,9} x K in {3..10}, highest validation likelihood)\n"
-      "and a forward MLP (L in {5,7,9}, RProp, lowest validation error). Splits by action.");
+      "Train the action-tuned module bank: features fitted on the training frames, then per\n"
+      "(class, view) an inverse model (a linear skip path plus an MDN over the grid H in {5,7,9} x\n"
+      "K in {3..10}) and a forward MLP (L in {5,7,9}, RProp, lowest validation error). Splits by action.");
   cmd->add_option("data", a->data, "Data set (HDF5, from 'grasptune generate')")->required();
   cmd->add_option("-o,--output", a->output, "Model file to write")->required();
   cmd->add_option("--classes", a->classes, "Grasp classes, comma separated")->capture_default_str();
@@ -111,6 +121,10 @@ void AddTrainCommand(CLI::App& app) {
                   "How the MDN grid point is chosen: 'estimate' (lowest validation error of the estimate, "
                   "preset best's rule) or 'likelihood' (highest validation likelihood, the paper's rule); "
                   "default: the preset's");
+  cmd->add_option("--mdn-skip", a->mdn_skip,
+                  "The inverse models' linear skip path: 'shared' (a ridge map on the pooled frames, corrected "
+                  "per module; preset best's), 'module' (each module's own ridge map) or 'none' (the MDN alone, "
+                  "the paper's); default: the preset's");
   cmd->add_option("--preset", a->preset,
                   "Training configuration: 'best' (grasptune's defaults) or 'paper' (the paper's: every "
                   "departure of best switched off); the options above override it")

@@ -260,6 +260,8 @@ TEST(TrainCommand, UnknownPresetIsAnError) {
   ASSERT_EQ(RunArgs(Generate(data)), 0);
   EXPECT_EQ(RunArgs({"train", data.string(), "-o", model.string(), "--preset", "fancy", "-q"}), 1);
   EXPECT_FALSE(fs::exists(model));
+  EXPECT_EQ(RunArgs({"train", data.string(), "-o", model.string(), "--mdn-skip", "pooled", "-q"}), 1);
+  EXPECT_FALSE(fs::exists(model));
 }
 
 // Removes the scratch directory when all tests are done.
