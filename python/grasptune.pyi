@@ -88,7 +88,7 @@ class Estimate:
 class Model:
     def estimate(
         self,
-        images: npt.NDArray[np.uint8],
+        images: npt.NDArray[np.uint8] | npt.NDArray[np.floating],
         *,
         soft: float | None = None,
         threads: int = 0,

@@ -1,4 +1,5 @@
 // grasptune.train, Model (a trained module bank), Estimate, load_model.
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <variant>
@@ -53,13 +54,32 @@ py::array_t<T> Copy(const T* data, std::vector<py::ssize_t> shape) {
 }
 
 PyEstimate Estimate(const PyModel& m, py::array images, std::optional<double> soft, int threads, bool mixture) {
-  if (images.dtype().kind() != 'u' || images.itemsize() != 1)
-    Fail("estimate: images must be uint8 (N, {}, {}) or ({}, {}), got dtype {}", m.height, m.width, m.height,
-         m.width, std::string(py::str(images.dtype())));
+  const char kind = images.dtype().kind();
+  const bool is_uint8 = kind == 'u' && images.itemsize() == 1;
+  if (!is_uint8 && kind != 'f')
+    Fail("estimate: images must be uint8 or float (values in [0, 1]) (N, {}, {}) or ({}, {}), got dtype {}",
+         m.height, m.width, m.height, m.width, std::string(py::str(images.dtype())));
   if (images.ndim() != 2 && images.ndim() != 3)
     Fail("estimate: images must have shape (N, {}, {}) or ({}, {}), got {} dimensions", m.height, m.width,
          m.height, m.width, images.ndim());
-  auto img = py::array_t<uint8_t, py::array::c_style>::ensure(images);
+  py::array_t<uint8_t, py::array::c_style> img;
+  if (is_uint8) {
+    img = py::array_t<uint8_t, py::array::c_style>::ensure(images);
+  } else {
+    // Float images in [0, 1] (the scale the features use) are rounded to the
+    // 8-bit gray levels the model was trained on.
+    auto f = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(images);
+    std::vector<py::ssize_t> shape(f.shape(), f.shape() + f.ndim());
+    img = py::array_t<uint8_t, py::array::c_style>(shape);
+    const double* in = f.data();
+    uint8_t* out = img.mutable_data();
+    for (py::ssize_t i = 0; i < f.size(); ++i) {
+      const double v = in[i];
+      if (!(v >= 0 && v <= 1))
+        Fail("estimate: float images must hold values in [0, 1]; element {} is {}", i, v);
+      out[i] = uint8_t(std::lround(v * 255));
+    }
+  }
   const int h = int(img.shape(img.ndim() - 2)), w = int(img.shape(img.ndim() - 1));
   const size_t n = img.ndim() == 3 ? size_t(img.shape(0)) : 1;
   // The command line's message for a PNG of the wrong size.
@@ -148,7 +168,7 @@ void BindModel(py::module_& m) {
   py::class_<PyModel>(m, "Model", "A trained module bank (the command line's model file).")
       .def("estimate", &Estimate, py::arg("images"), py::kw_only(), py::arg("soft") = py::none(),
            py::arg("threads") = 0, py::arg("mixture") = false,
-           "Estimates uint8 images of the model's size, (N, H, W) or one (H, W).")
+           "Estimates images of the model's size, (N, H, W) or one (H, W): uint8, or float with values in [0, 1] (rounded to 8-bit levels).")
       .def(
           "save",
           [](const PyModel& model, const std::filesystem::path& path) {

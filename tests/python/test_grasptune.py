@@ -131,7 +131,11 @@ def test_errors_are_python_exceptions_with_the_cli_messages(work, data_file, mod
     with pytest.raises(ValueError, match=r"input 'images' is 97x135, the model was trained on 98x135 images"):
         model.estimate(np.zeros((2, 135, 97), np.uint8))
     with pytest.raises(ValueError, match="uint8"):
-        model.estimate(np.zeros((2, 135, 98), np.float64))
+        model.estimate(np.zeros((2, 135, 98), np.int32))
+    with pytest.raises(ValueError, match=r"\[0, 1\]"):
+        model.estimate(np.full((2, 135, 98), 1.5))
+    with pytest.raises(ValueError, match=r"\[0, 1\]"):
+        model.estimate(np.full((2, 135, 98), np.nan, np.float32))
     ds = gt.load_dataset(data_file)
     with pytest.raises(ValueError, match="LP"):
         gt.train(ds, classes=["LP"], split=(2, 2, 2), quick=True, progress=False)
@@ -178,6 +182,14 @@ def test_mixture_moments_match_the_returned_mixture(data_file, model):
     var = np.einsum("nk,nkd->nd", p.astype(np.float64), sd.astype(np.float64) ** 2 + (mu - mean[:, None, :]) ** 2)
     np.testing.assert_allclose(est.mixture_sd, np.sqrt(var), rtol=1e-4)
     assert model.estimate(ds.images[:1]).mixture_priors is None
+
+
+def test_float_images_give_the_uint8_estimates(data_file, model):
+    images = gt.load_dataset(data_file).images[:12]
+    a = model.estimate(images)
+    for dtype in (np.float32, np.float64):
+        b = model.estimate((images / 255.0).astype(dtype))
+        assert np.array_equal(a.angles, b.angles) and np.array_equal(a.errors, b.errors)
 
 
 def test_soft_combination_and_single_image(data_file, model):
