@@ -57,6 +57,12 @@ const ModuleBank& Bank() {
         m.inverse.parameters() = Eigen::VectorXd::NullaryExpr(m.inverse.num_parameters(), [&] { return 0.3 * g(rng); });
         m.inverse.input_standardizer().Fit(Eigen::MatrixXd::NullaryExpr(20, kDims, [&] { return g(rng); }));
         m.inverse.target_standardizer().Fit(Eigen::MatrixXd::NullaryExpr(20, kNumAngles, [&] { return 30 * g(rng); }));
+        // The linear skip path and pose clamp that training gives every module.
+        m.skip.x_mean = Eigen::RowVectorXd::Zero(kDims);
+        m.skip.t_mean = Eigen::RowVectorXd::Constant(kNumAngles, 30);
+        m.skip.w = Eigen::MatrixXd::NullaryExpr(kDims, kNumAngles, [&] { return g(rng); });
+        m.pose_min = Eigen::RowVectorXd::Constant(kNumAngles, -10);
+        m.pose_max = Eigen::RowVectorXd::Constant(kNumAngles, 90);
         m.forward = Mlp({kNumAngles, 9, kDims});
         m.forward.InitRandom(rng);
         m.forward.input_standardizer().Fit(Eigen::MatrixXd::NullaryExpr(20, kNumAngles, [&] { return 30 * g(rng); }));
