@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""SIGINT and SIGTERM during `grasptune generate` and `grasptune reproduce`
+"""SIGINT and SIGTERM during `grasptune generate`, `train` and `reproduce`
 leave no partial output, exit 130 / 143 with a message; a reproduce rerun
 with the same options reuses every finished run and gives the results of an
 uninterrupted run (timings aside).
@@ -73,6 +73,33 @@ def while_writing(p, d):
 
 generate_interrupted_while("generating", signal.SIGINT, while_generating, GEN_BIG)
 generate_interrupted_while("writing", signal.SIGTERM, while_writing)
+
+
+def train_interrupted(sig):
+    """A signal while `train` runs its grid: no model file, no temporary."""
+    d = os.path.join(WORK, "train-" + signal.Signals(sig).name)
+    os.makedirs(d)
+    data = os.path.join(d, "set.h5")
+    made = subprocess.run(GEN + ["-o", data], capture_output=True, text=True)
+    check(made.returncode == 0, f"train: its data set is generated ({made.stderr[-300:]})")
+    model = os.path.join(d, "model.gtm")
+    # The full grid on 3 views without early stopping: tens of seconds of
+    # training (2 s with early stopping), so the signal comes mid-run.
+    p = subprocess.Popen([EXE, "train", data, "--views=-40:40:40", "--split", "4/3/3", "--mdn-patience", "0",
+                          "--mlp-patience", "0", "-q", "-o", model],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(1.0)
+    check(p.poll() is None, "train still training after 1 s")
+    p.send_signal(sig)
+    _, stderr = p.communicate(timeout=60)
+    name = signal.Signals(sig).name
+    check(p.returncode == 128 + sig, f"train, {name}: exit status {p.returncode} (want {128 + sig})")
+    check(name in stderr, f"train, {name}: a message on stderr ({stderr.strip()!r})")
+    check(files_under(d) == ["set.h5"], f"train, {name}: no model file or temporary left ({files_under(d)})")
+
+
+train_interrupted(signal.SIGINT)
+train_interrupted(signal.SIGTERM)
 
 REPRODUCE = ["reproduce", "--hand", HAND, "--datasets", "paper", "--actions", "6", "--frames", "24",
              "--views", "0,20,40", "--split", "2/1/3", "--components", "8", "--quick", "--repeats", "3", "--quiet"]
