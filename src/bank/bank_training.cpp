@@ -168,18 +168,6 @@ JobResult RunJob(const Job& job, const ModuleData& d, const ModuleData& residual
   return r;
 }
 
-Eigen::MatrixXd StackRows(const std::vector<ModuleData>& data, Eigen::MatrixXd ModuleData::*field) {
-  long n = 0;
-  for (const auto& d : data) n += (d.*field).rows();
-  Eigen::MatrixXd out(n, (data.front().*field).cols());
-  long r = 0;
-  for (const auto& d : data) {
-    out.middleRows(r, (d.*field).rows()) = d.*field;
-    r += (d.*field).rows();
-  }
-  return out;
-}
-
 // One skip path per module (empty maps for SkipPath::kNone).
 std::vector<LinearMap> FitSkipPaths(const std::vector<ModuleData>& data, SkipPath path) {
   std::vector<LinearMap> skips(data.size());
@@ -209,6 +197,19 @@ std::vector<LinearMap> FitSkipPaths(const std::vector<ModuleData>& data, SkipPat
 }
 
 }  // namespace
+
+Eigen::MatrixXd StackRows(const std::vector<ModuleData>& data, Eigen::MatrixXd ModuleData::*field) {
+  if (data.empty()) return {};
+  long n = 0;
+  for (const auto& d : data) n += (d.*field).rows();
+  Eigen::MatrixXd out(n, (data.front().*field).cols());
+  long r = 0;
+  for (const auto& d : data) {
+    out.middleRows(r, (d.*field).rows()) = d.*field;
+    r += (d.*field).rows();
+  }
+  return out;
+}
 
 std::vector<Module> TrainModules(const std::vector<ModuleData>& data, const BankTrainOptions& options,
                                  BankTrainSummary* summary, const std::function<void(long, long)>& progress) {

@@ -32,6 +32,10 @@ SkipPath SkipPathFromString(const std::string& s);  // throws Error naming the k
 // Early-stopping patience of an MDN trained without the skip path.
 constexpr int kLongMdnPatience = 200;
 
+// One field of every module's data stacked row-wise, in module order
+// (e.g. StackRows(data, &ModuleData::x_train): the pooled training features).
+Eigen::MatrixXd StackRows(const std::vector<ModuleData>& data, Eigen::MatrixXd ModuleData::*field);
+
 struct BankTrainOptions {
   std::vector<int> mdn_hidden{5, 7, 9};
   std::vector<int> mdn_kernels{3, 4, 5, 6, 7, 8, 9, 10};

@@ -15,10 +15,14 @@ std::string ModuleKey::Label() const {
 Eigen::MatrixXd ModuleCandidates(const Module& m, const Eigen::MatrixXd& x) {
   Eigen::MatrixXd t = m.inverse.PredictMostProbable(x);
   if (!m.skip.empty()) t += m.skip.Apply(x);
-  if (m.pose_min.size() == t.cols())
-    for (Eigen::Index i = 0; i < t.rows(); ++i)
-      t.row(i) = t.row(i).cwiseMax(m.pose_min).cwiseMin(m.pose_max);
+  ClampToPoseRange(m, &t);
   return t;
+}
+
+void ClampToPoseRange(const Module& m, Eigen::MatrixXd* poses) {
+  if (m.pose_min.size() != poses->cols()) return;
+  for (Eigen::Index i = 0; i < poses->rows(); ++i)
+    poses->row(i) = poses->row(i).cwiseMax(m.pose_min).cwiseMin(m.pose_max);
 }
 
 bool ModuleKey::operator==(const ModuleKey& o) const {

@@ -58,5 +58,7 @@ struct Module {
 // the mean of the most probable kernel of the inverse model, clamped to the
 // module's pose range.
 Eigen::MatrixXd ModuleCandidates(const Module& m, const Eigen::MatrixXd& x);
+// Clamps each row of poses (N x 16) to the module's pose range, if it has one.
+void ClampToPoseRange(const Module& m, Eigen::MatrixXd* poses);
 
 }  // namespace grasptune

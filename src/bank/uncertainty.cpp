@@ -16,9 +16,7 @@ void ModuleMeans(const Module& module, const Eigen::MatrixXd& x, Mixture* mix) {
     const Eigen::MatrixXd shift = module.skip.Apply(x);
     for (auto& m : mix->means) m += shift;
   }
-  if (module.pose_min.size() == kNumAngles)
-    for (auto& m : mix->means)
-      for (Eigen::Index i = 0; i < m.rows(); ++i) m.row(i) = m.row(i).cwiseMax(module.pose_min).cwiseMin(module.pose_max);
+  for (auto& m : mix->means) ClampToPoseRange(module, &m);
 }
 
 }  // namespace

@@ -72,23 +72,6 @@ uint64_t RepeatSeed(uint64_t seed, int repeat) {
 
 namespace {
 
-Eigen::MatrixXd Stack(const std::vector<ModuleData>& modules, bool train, bool angles) {
-  long n = 0, cols = 0;
-  for (const auto& m : modules) {
-    const Eigen::MatrixXd& a = train ? (angles ? m.t_train : m.x_train) : (angles ? m.t_val : m.x_val);
-    n += a.rows();
-    cols = a.cols();
-  }
-  Eigen::MatrixXd out(n, cols);
-  long r = 0;
-  for (const auto& m : modules) {
-    const Eigen::MatrixXd& a = train ? (angles ? m.t_train : m.x_train) : (angles ? m.t_val : m.x_val);
-    out.middleRows(r, a.rows()) = a;
-    r += a.rows();
-  }
-  return out;
-}
-
 MethodRun MakeRun(const MethodSpec& method, int repeat, uint64_t seed, const ActionSplit& split, const Dataset& data,
                   const std::vector<size_t>& rows, const Eigen::MatrixXd& angles, const std::vector<int>& selected,
                   const ModuleBank& bank) {
@@ -199,10 +182,10 @@ std::vector<MethodRun> RunRepeat(const Dataset& data, const std::string& source,
   }
 
   BaselineFitData fit;
-  fit.x_train = Stack(prep.modules, true, false);
-  fit.t_train = Stack(prep.modules, true, true);
-  fit.x_val = Stack(prep.modules, false, false);
-  fit.t_val = Stack(prep.modules, false, true);
+  fit.x_train = StackRows(prep.modules, &ModuleData::x_train);
+  fit.t_train = StackRows(prep.modules, &ModuleData::t_train);
+  fit.x_val = StackRows(prep.modules, &ModuleData::x_val);
+  fit.t_val = StackRows(prep.modules, &ModuleData::t_val);
   for (size_t m = 0; m < prep.modules.size(); ++m)
     fit.val_module.insert(fit.val_module.end(), size_t(prep.modules[m].x_val.rows()), int(m));
   const BankTrainOptions best_options = options.TrainOptions("best");

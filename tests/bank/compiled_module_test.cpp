@@ -26,6 +26,18 @@ Module RandomModule(int d, int h, int k, int l, std::mt19937_64& rng) {
   return m;
 }
 
+// The float evaluator's poses and errors against reference candidates t (on
+// the float-rounded inputs xr) and the forward model applied to them.
+void ExpectSameAsReference(const RowMatrixF& poses, const std::vector<float>& err, const Eigen::MatrixXd& xr,
+                           const Eigen::MatrixXd& t, const Mlp& forward) {
+  const Eigen::MatrixXd back = forward.Predict(t);
+  for (int i = 0; i < int(xr.rows()); ++i) {
+    for (int j = 0; j < kNumAngles; ++j) EXPECT_NEAR(poses(i, j), t(i, j), 1e-3 * (1 + std::abs(t(i, j)))) << i;
+    const double e = (xr.row(i) - back.row(i)).squaredNorm();
+    EXPECT_NEAR(err[i], e, 1e-3 * (1 + e)) << i;
+  }
+}
+
 TEST(CompiledModule, MatchesReferenceNetworks) {
   std::mt19937_64 rng(5);
   std::normal_distribution<double> g(0, 1);
@@ -42,12 +54,7 @@ TEST(CompiledModule, MatchesReferenceNetworks) {
   // Reference: inverse on the same float-rounded inputs, forward on the candidate.
   Eigen::MatrixXd xr = xf.cast<double>();
   Eigen::MatrixXd t = m.inverse.PredictMostProbable(xr);
-  Eigen::MatrixXd back = m.forward.Predict(t);
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < kNumAngles; ++j) EXPECT_NEAR(poses(i, j), t(i, j), 1e-3 * (1 + std::abs(t(i, j)))) << i;
-    const double e = (xr.row(i) - back.row(i)).squaredNorm();
-    EXPECT_NEAR(err[i], e, 1e-3 * (1 + e)) << i;
-  }
+  ExpectSameAsReference(poses, err, xr, t, m.forward);
 }
 
 TEST(CompiledModule, LinearSkipPathMatchesModuleCandidates) {
@@ -69,12 +76,7 @@ TEST(CompiledModule, LinearSkipPathMatchesModuleCandidates) {
   const Eigen::MatrixXd t = ModuleCandidates(m, xr);
   const Eigen::MatrixXd mdn_only = m.inverse.PredictMostProbable(xr);
   ASSERT_GT((t - mdn_only).norm(), 10.0);  // the skip path changes the candidates
-  const Eigen::MatrixXd back = m.forward.Predict(t);
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < kNumAngles; ++j) EXPECT_NEAR(poses(i, j), t(i, j), 1e-3 * (1 + std::abs(t(i, j)))) << i;
-    const double e = (xr.row(i) - back.row(i)).squaredNorm();
-    EXPECT_NEAR(err[i], e, 1e-3 * (1 + e)) << i;
-  }
+  ExpectSameAsReference(poses, err, xr, t, m.forward);
   // A pose range narrower than the candidates: every angle clamped into it,
   // the same in both evaluators.
   m.pose_min = t.colwise().mean().array() - 5;
