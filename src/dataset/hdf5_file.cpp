@@ -7,6 +7,7 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <mutex>
 #include "util/error.h"
@@ -180,6 +181,35 @@ std::vector<hsize_t> Dims(hid_t file, const std::string& name, const std::string
   return dims;
 }
 
+namespace {
+// libhdf5 keeps a few hundred bytes of bookkeeping per chunk while it reads
+// a dataset, so a crafted file of tiny chunks (or a huge shape in them)
+// makes H5Dread allocate gigabytes; refuse more chunks than any sane
+// writer uses (grasptune and h5py's automatic chunking use far fewer).
+constexpr double kMaxChunks = 1 << 20;
+
+void CheckChunkCount(hid_t ds, const std::string& name, const std::string& path) {
+  Handle dcpl(H5Dget_create_plist(ds), H5Pclose);
+  if (!dcpl.valid() || H5Pget_layout(dcpl.get()) != H5D_CHUNKED) return;
+  Handle space = Check(H5Dget_space(ds), H5Sclose, "read the shape of '" + name + "'", path);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank <= 0 || rank > 32) return;
+  std::vector<hsize_t> dims(static_cast<size_t>(rank)), chunk(static_cast<size_t>(rank));
+  H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  if (H5Pget_chunk(dcpl.get(), rank, chunk.data()) != rank)
+    Fail("data set file '{}': cannot read the chunk shape of dataset '{}' (damaged file?)", path, name);
+  double chunks = 1;
+  for (int i = 0; i < rank; ++i) {
+    if (chunk[size_t(i)] == 0) Fail("data set file '{}': dataset '{}' has a chunk of size 0 (damaged file)", path, name);
+    chunks *= std::ceil(double(dims[size_t(i)]) / double(chunk[size_t(i)]));
+  }
+  if (chunks > kMaxChunks)
+    Fail("data set file '{}': dataset '{}' is stored in {:.0f} chunks, more than {:.0f}: damaged, or rewrite it "
+         "with larger chunks",
+         path, name, chunks, kMaxChunks);
+}
+}  // namespace
+
 void ReadArray(hid_t file, const std::string& name, hid_t mem_type, void* out,
                const std::string& path) {
   Handle ds = Check(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose,
@@ -189,6 +219,7 @@ void ReadArray(hid_t file, const std::string& name, hid_t mem_type, void* out,
   if (cls != want)
     Fail("data set file '{}': dataset '{}' has the wrong element type (expected {})", path, name,
          want == H5T_FLOAT ? "float" : "integer");
+  CheckChunkCount(ds.get(), name, path);
   CheckStatus(H5Dread(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out),
               "read dataset '" + name + "' (damaged file?)", path);
 }
@@ -324,14 +355,17 @@ uint64_t UserblockSize(hid_t obj, const std::string& path) {
   return size;
 }
 
-// Every reference of a variable-length string attribute must name an object
-// that CheckGlobalHeaps found, no longer than the string length recorded
-// beside it (libhdf5 copies the object into a buffer of that length).
-void CheckReferences(hid_t attr, hssize_t n, const GlobalHeaps& heaps, const std::string& name,
-                     const std::string& path) {
+// The strings of a variable-length string attribute, each taken from the
+// global heap object its reference names (CheckGlobalHeaps' copy), cut at
+// the first NUL as libhdf5 would. A reference to an object that is not
+// there, or a length other than the object's, is refused.
+std::vector<std::string> ReadReferencedStrings(hid_t attr, hssize_t n, const GlobalHeaps& heaps,
+                                               const std::string& name, const std::string& path) {
   std::vector<unsigned char> raw(size_t(n) * kRawReferenceSize);
   CheckStatus(H5Aread(attr, RawReferenceType(), raw.data()), "read the references of attribute '" + name + "'", path);
   const uint64_t base = UserblockSize(attr, path);
+  std::vector<std::string> out;
+  out.reserve(size_t(n));
   for (hssize_t i = 0; i < n; ++i) {
     const unsigned char* p = raw.data() + size_t(i) * kRawReferenceSize;
     uint32_t length = 0, index = 0;
@@ -339,18 +373,23 @@ void CheckReferences(hid_t attr, hssize_t n, const GlobalHeaps& heaps, const std
     std::memcpy(&length, p, 4);  // little-endian in the file, as on every host grasptune builds for
     std::memcpy(&address, p + 4, 8);
     std::memcpy(&index, p + 12, 4);
-    if (address == 0) continue;  // a null string: libhdf5 reads nothing
-    const auto collection = heaps.collection_size.find(base + address);
-    const auto object = heaps.object_size.find({base + address, index});
-    if (collection == heaps.collection_size.end() || index == 0 || object == heaps.object_size.end())
+    if (address == 0 || length == 0) {  // a null or empty string
+      out.emplace_back();
+      continue;
+    }
+    const auto object = heaps.objects.find({base + address, index});
+    if (index == 0 || object == heaps.objects.end())
       Fail("data set file '{}': attribute '{}' string {} refers to global heap object {} at offset {}, which is not "
            "there (the strings of this file are damaged)",
            path, name, i, index, base + address);
-    if (object->second > length || length > collection->second)
+    if (length != object->second.size())  // libhdf5 stores a string's bytes as an object of exactly that size
       Fail("data set file '{}': attribute '{}' string {} has length {} but its global heap object holds {} bytes "
            "(the strings of this file are damaged)",
-           path, name, i, length, object->second);
+           path, name, i, length, object->second.size());
+    const std::string& bytes = object->second;
+    out.emplace_back(bytes.data(), strnlen(bytes.data(), length));
   }
+  return out;
 }
 
 std::vector<std::string> ReadStrings(hid_t attr, const std::string& name, const std::string& path,
@@ -364,12 +403,7 @@ std::vector<std::string> ReadStrings(hid_t attr, const std::string& name, const 
   std::vector<std::string> out;
   if (n > (1 << 20)) Fail("data set file '{}': attribute '{}' holds {} strings", path, name, n);
   if (H5Tis_variable_str(ftype.get()) > 0) {
-    CheckReferences(attr, n, heaps, name, path);
-    Handle mtype = VlenStringType(path);
-    std::vector<char*> ptrs(size_t(n), nullptr);
-    CheckStatus(H5Aread(attr, mtype.get(), ptrs.data()), "read attribute '" + name + "'", path);
-    for (char* p : ptrs) out.emplace_back(p ? p : "");
-    H5Dvlen_reclaim(mtype.get(), space.get(), H5P_DEFAULT, ptrs.data());
+    out = ReadReferencedStrings(attr, n, heaps, name, path);
   } else {
     const size_t len = H5Tget_size(ftype.get());
     std::vector<char> buf(len * size_t(n));
@@ -449,7 +483,9 @@ GlobalHeaps CheckGlobalHeaps(const std::string& path) {
         Fail("HDF5 file '{}': global heap free space at offset {} of {} bytes, shorter than its own header "
              "(the strings of this file are damaged)",
              path, p, object);
-      if (index != 0) heaps.object_size[{start, uint32_t(index)}] = object;
+      if (index != 0)
+        heaps.objects[{start, uint32_t(index)}].assign(reinterpret_cast<const char*>(bytes + p + kObjectHeader),
+                                                       size_t(object));
       p += size_t(step);
     }
     at = start + 1;

@@ -80,14 +80,15 @@ bool HasAttribute(hid_t obj, const std::string& name);
 // libhdf5 1.10 trusts what the file says of them: a crafted object size
 // overruns its buffers, a zero-size free space hangs its walk of the
 // collection, and a reference to an object that is not there is read anyway
-// (all inside H5Aread). CheckGlobalHeaps walks every collection of the file
-// at `path` (found by its "GCOL" signature) as libhdf5 would, refuses one
-// that leaves its own bounds or the file's, and returns the objects found;
-// the string readers then check each of an attribute's references (read raw,
-// before libhdf5 follows them) against that table. Errors name the file.
+// (all inside H5Aread). So libhdf5 never follows a string reference here:
+// CheckGlobalHeaps walks every collection of the file at `path` (found by its
+// "GCOL" signature) as libhdf5 would, refuses one that leaves its own bounds
+// or the file's, and returns a copy of every object's bytes; the string
+// readers read an attribute's references raw and take each string from that
+// table. Errors name the file.
 struct GlobalHeaps {
-  std::map<uint64_t, uint64_t> collection_size;                   // file offset -> bytes
-  std::map<std::pair<uint64_t, uint32_t>, uint64_t> object_size;  // (offset, index) -> bytes
+  std::map<uint64_t, uint64_t> collection_size;                  // file offset -> bytes
+  std::map<std::pair<uint64_t, uint32_t>, std::string> objects;  // (offset, index) -> the object's bytes
 };
 GlobalHeaps CheckGlobalHeaps(const std::string& path);
 std::string ReadStringAttribute(hid_t obj, const std::string& name, const std::string& path,

@@ -448,6 +448,28 @@ TEST(DatasetFile, FuzzedReferenceToAMissingHeapObjectIsAnError) {
   EXPECT_NE(e.find("global heap object"), std::string::npos) << e;
 }
 
+TEST(DatasetFile, FuzzedHeapObjectSizeIsAnErrorNotAnOverrun) {
+  // Found by fuzz_hdf5 with all three guards above in place: collections
+  // and references that pass the checks, yet libhdf5's own read of the
+  // string object copied about 2^64 bytes (memcpy-param-overlap in
+  // H5HG_read). Since then libhdf5 never follows a string reference: the
+  // strings come from the checked copy of the heap.
+  const fs::path bad = fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/known-crashes/hdf5-vlen-string-huge-object-size.h5";
+  ASSERT_TRUE(fs::exists(bad));
+  std::string e = ErrorOf([&] { ReadDataset(bad); });
+  EXPECT_NE(e.find(bad.string()), std::string::npos) << e;
+}
+
+TEST(DatasetFile, FuzzedMillionsOfChunksIsAnErrorNotAnOutOfMemory) {
+  // Found by fuzz_hdf5: an image dataset whose chunk shape makes millions of
+  // chunks; libhdf5's H5Dread allocated gigabytes of bookkeeping for them.
+  const fs::path bad = fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/known-crashes/hdf5-millions-of-chunks.h5";
+  ASSERT_TRUE(fs::exists(bad));
+  std::string e = ErrorOf([&] { ReadDataset(bad); });
+  EXPECT_NE(e.find(bad.string()), std::string::npos) << e;
+  EXPECT_NE(e.find("chunks"), std::string::npos) << e;
+}
+
 TEST(DatasetFile, StringReferencesMustMatchTheirHeapObjects) {
   // A valid file whose first string's heap object is made longer than the
   // length its reference records (still inside the collection): libhdf5
