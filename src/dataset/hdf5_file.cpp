@@ -220,8 +220,7 @@ void ReadArray(hid_t file, const std::string& name, hid_t mem_type, void* out,
     Fail("data set file '{}': dataset '{}' has the wrong element type (expected {})", path, name,
          want == H5T_FLOAT ? "float" : "integer");
   CheckChunkCount(ds.get(), name, path);
-  CheckStatus(H5Dread(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out),
-              "read dataset '" + name + "' (damaged file?)", path);
+  ReadElements(ds.get(), mem_type, out, name, path);
 }
 
 namespace {

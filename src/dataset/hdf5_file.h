@@ -71,6 +71,14 @@ std::vector<hsize_t> Dims(hid_t file, const std::string& name, const std::string
 // Reads the whole dataset converted to `mem_type` into `out` (sized by caller).
 void ReadArray(hid_t file, const std::string& name, hid_t mem_type, void* out,
                const std::string& path);
+// What ReadArray reads with, for an open dataset `ds` of the file at `path`:
+// never H5Dread, whose trust in the sizes a file states fuzzing broke. libhdf5
+// parses the metadata and hands back the stored bytes (contiguous: read from
+// the file at the dataset's offset; chunked: H5Dread_chunk), which are
+// inflated, unshuffled and placed here against sizes computed here. Plain
+// integers and IEEE floats only; deflate and shuffle the only filters;
+// compact storage is refused. Errors name the file and the dataset.
+void ReadElements(hid_t ds, hid_t mem_type, void* out, const std::string& name, const std::string& path);
 // Reads uint8 images [n, h, w] into `out` (n*h*w bytes). Chunks stored with
 // deflate alone are inflated on several threads; any other layout goes
 // through HDF5's own (single-threaded) pipeline.

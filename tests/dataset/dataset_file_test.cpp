@@ -272,6 +272,49 @@ TEST(DatasetFile, ReadsFilesFromH5py) {
   }
 }
 
+// The labels as other tools may store them: other element types and byte
+// orders, chunks of odd shapes with gzip and shuffle, chunks larger than the
+// data (a resizable dataset). All are read by the
+// reader's own placement and decoding (not H5Dread); compact storage is
+// refused by name.
+TEST(DatasetFile, ReadsLabelLayoutsFromH5py) {
+  if (!HavePythonH5py()) GTEST_SKIP() << "/usr/bin/python3 with h5py not available";
+  const std::string common =
+      "n = 7; f.create_dataset('images', data=np.zeros((n, 5, 4), np.uint8)); "
+      "f['view_azimuth_deg'] = np.zeros(n, np.float32); f['view_elevation_deg'] = np.zeros(n, np.float32); "
+      "f.attrs['class_names'] = ['PG']; f.attrs['joint_names'] = ['j%d' % i for i in range(16)]; "
+      "j = (np.arange(n * 16) * 0.25).reshape(n, 16); ";
+  const std::vector<std::string> layouts = {
+      "f.create_dataset('joints', data=j.astype('>f8')); f['grasp_class'] = np.zeros(n, '>i8'); "
+      "f['action'] = np.zeros(n, np.uint8); f['frame'] = np.arange(n, dtype='>u2')",
+      "f.create_dataset('joints', data=j.astype(np.float32), chunks=(3, 5), compression='gzip', shuffle=True); "
+      "f.create_dataset('grasp_class', data=np.zeros(n, np.int32), chunks=(2,), shuffle=True); "
+      "f.create_dataset('action', data=np.zeros(n, np.int32), chunks=(4,), compression='gzip'); "
+      "f.create_dataset('frame', data=np.arange(n, dtype=np.int32), chunks=(64,), maxshape=(None,))",
+  };
+  for (const auto& layout : layouts) {
+    fs::path path = TempDir() / "labels.h5";
+    ASSERT_EQ(RunPython("f = h5py.File('" + path.string() + "', 'w'); " + common + layout), 0) << layout;
+    const Dataset d = ReadDataset(path);
+    ASSERT_EQ(d.size(), 7u) << layout;
+    for (size_t i = 0; i < d.joints.size(); ++i) ASSERT_EQ(d.joints[i], 0.25f * float(i)) << layout << " joint " << i;
+    for (size_t i = 0; i < d.size(); ++i) ASSERT_EQ(d.frame[i], int(i)) << layout;
+    fs::remove(path);
+  }
+  fs::path path = TempDir() / "compact.h5";
+  ASSERT_EQ(RunPython("f = h5py.File('" + path.string() + "', 'w'); " + common +
+                      "f['joints'] = j.astype(np.float32); f['grasp_class'] = np.zeros(n, np.int32); "
+                      "f['action'] = np.zeros(n, np.int32); "
+                      "sp = h5py.h5s.create_simple((n,)); pl = h5py.h5p.create(h5py.h5p.DATASET_CREATE); "
+                      "pl.set_layout(h5py.h5d.COMPACT); "
+                      "h5py.h5d.create(f.id, b'frame', h5py.h5t.STD_I32LE, sp, pl)"),
+            0);
+  const std::string e = ErrorOf([&] { ReadDataset(path); });
+  EXPECT_NE(e.find("'frame' uses compact storage"), std::string::npos) << e;
+  EXPECT_NE(e.find(path.string()), std::string::npos) << e;
+  fs::remove(path);
+}
+
 TEST(DatasetFile, DamagedCompressedChunkIsAnError) {
   Dataset d = MakeDataset(130, 16, 16, 13);
   fs::path path = TempDir() / "damaged.h5";
@@ -468,6 +511,26 @@ TEST(DatasetFile, FuzzedMillionsOfChunksIsAnErrorNotAnOutOfMemory) {
   std::string e = ErrorOf([&] { ReadDataset(bad); });
   EXPECT_NE(e.find(bad.string()), std::string::npos) << e;
   EXPECT_NE(e.find("chunks"), std::string::npos) << e;
+}
+
+TEST(DatasetFile, FuzzedHugeMetadataSizeIsAnError) {
+  // Found by fuzz_hdf5: a metadata entry claiming about 2^51 bytes, which
+  // libhdf5's cache tries to allocate (H5C_protect). malloc refuses it and
+  // libhdf5 fails; the reader must turn that into an error naming the file.
+  const fs::path bad = fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/known-crashes/hdf5-metadata-claims-2-pow-51-bytes.h5";
+  ASSERT_TRUE(fs::exists(bad));
+  std::string e = ErrorOf([&] { ReadDataset(bad); });
+  EXPECT_NE(e.find(bad.string()), std::string::npos) << e;
+}
+
+TEST(DatasetFile, FuzzedChunkShapeIsAnErrorNotAnOverrun) {
+  // Found by fuzz_hdf5: image chunks declared (9, 12300, 16) for images of
+  // (9, 12, 16); libhdf5's H5Dread copied past its buffer (SEGV in
+  // H5VM_memcpyvv). Since then no dataset is read with H5Dread.
+  const fs::path bad = fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/known-crashes/hdf5-chunk-larger-than-stored.h5";
+  ASSERT_TRUE(fs::exists(bad));
+  std::string e = ErrorOf([&] { ReadDataset(bad); });
+  EXPECT_NE(e.find(bad.string()), std::string::npos) << e;
 }
 
 TEST(DatasetFile, StringReferencesMustMatchTheirHeapObjects) {
