@@ -139,6 +139,18 @@ enable_testing()
 grasptune_module(util DEPS Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt PNG::PNG OpenMP::OpenMP_CXX)
 grasptune_module(hand DEPS gt_util TinyGLTF::TinyGLTF)
 grasptune_module(grasp DEPS gt_hand)
+# The built-in grasp classes: data/grasp_classes.json compiled into gt_grasp as
+# a string (so the library needs no data files at run time), re-embedded
+# whenever the file changes.
+set(gt_grasp_json ${CMAKE_SOURCE_DIR}/data/grasp_classes.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${gt_grasp_json})
+file(READ ${gt_grasp_json} GT_GRASP_TABLE_JSON)
+string(FIND "${GT_GRASP_TABLE_JSON}" ")gtjson\"" gt_delimiter_at)
+if(NOT gt_delimiter_at EQUAL -1)
+  message(FATAL_ERROR "data/grasp_classes.json contains the raw-string delimiter )gtjson\"")
+endif()
+configure_file(cmake/builtin_grasp_table.cpp.in ${CMAKE_BINARY_DIR}/generated/grasp/builtin_grasp_table.cpp @ONLY)
+target_sources(gt_grasp PRIVATE ${CMAKE_BINARY_DIR}/generated/grasp/builtin_grasp_table.cpp)
 grasptune_module(render DEPS gt_hand)
 grasptune_module(dataset DEPS gt_grasp gt_render hdf5::hdf5 ZLIB::ZLIB)
 grasptune_module(features DEPS gt_util gt_nn)
@@ -202,6 +214,9 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/grasptuneConfigVersion.cmak
 install(FILES ${CMAKE_BINARY_DIR}/grasptuneConfig.cmake ${CMAKE_BINARY_DIR}/grasptuneConfigVersion.cmake
         DESTINATION ${gt_cmake_dir})
 install(FILES data/hand/right.glb data/hand/LICENSE.md DESTINATION ${CMAKE_INSTALL_DATADIR}/grasptune/hand OPTIONAL)
+# The built-in grasp classes (compiled in; installed as a start for one's own
+# --grasp-table file) and the example table.
+install(FILES data/grasp_classes.json examples/grasp_tripod.json DESTINATION ${CMAKE_INSTALL_DATADIR}/grasptune)
 
 # End to end: `grasptune reproduce` on a tiny set (6 actions, views 0 and 20,
 # 8 frames, split 2/1/3, quick grid, 2 repeats, both data sets, every method),

@@ -1,6 +1,8 @@
 #pragma once
-// Grasp classes are data: one table entry per class (see grasp_class.cpp). A
-// new class is a new entry, not new code.
+// Grasp classes are data: one entry per class in data/grasp_classes.json,
+// built into the library (grasp_table_json.h), or in a user's JSON file
+// (--grasp-table; grasp_table.h merges it). A new class is a new entry, not
+// new code.
 #include <string>
 #include <vector>
 
@@ -66,7 +68,8 @@ struct GraspClass {
   bool MakesContact(Digit d) const;
 };
 
-// The built-in table. The first two are the paper's PG and WH.
+// The built-in table (data/grasp_classes.json, "varied"). The first two are
+// the paper's PG and WH. A user's table is a GraspTable (grasp_table.h).
 const std::vector<GraspClass>& GraspClasses();
 // Throws Error listing the known classes when `name` is unknown.
 const GraspClass& FindGraspClass(const std::string& name);
