@@ -124,6 +124,7 @@ def generate(
     noise_deg: float | None = None,
     supersample: int | None = None,
     render_object: bool = False,
+    grasp_table: _Path | None = None,  # JSON grasp table: adds or replaces classes (README, "Grasp tables")
     progress: bool = True,
 ) -> Dataset: ...
 def save_dataset(dataset: Dataset, path: _Path) -> None: ...

@@ -1,4 +1,5 @@
 // grasptune.Dataset, generate, save_dataset, load_dataset.
+#include <memory>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -6,9 +7,11 @@
 #include "dataset/dataset.h"
 #include "dataset/dataset_presets.h"
 #include "dataset/generator.h"
+#include "grasp/grasp_table_json.h"
 #include "hand/angles.h"
 #include "py_common.h"
 #include "py_dataset.h"
+#include "util/atomic_file.h"
 
 namespace grasptune::python {
 namespace {
@@ -118,7 +121,8 @@ void BindDataset(py::module_& m) {
          std::optional<std::vector<double>> elevations, std::optional<int> actions, std::optional<int> frames,
          std::optional<std::pair<int, int>> size, std::optional<uint64_t> seed, const std::string& dataset,
          std::optional<std::string> hand, int threads, std::optional<double> noise_deg,
-         std::optional<int> supersample, bool render_object, bool progress) {
+         std::optional<int> supersample, bool render_object, std::optional<std::filesystem::path> grasp_table,
+         bool progress) {
         // As `grasptune generate`: the named data set, every argument given
         // taking the place of its value.
         GenerateOptions o = DatasetPreset(dataset);
@@ -134,6 +138,12 @@ void BindDataset(py::module_& m) {
         if (noise_deg) o.action.sensor_noise_deg = *noise_deg;
         if (supersample) o.render.supersample = *supersample;
         if (render_object) o.render_object = true;
+        if (grasp_table) {
+          // A missing or unreadable file is an OSError, a malformed one a ValueError.
+          const std::string text = OnFile(*grasp_table, true, [&] { return ReadFile(*grasp_table, "grasp table"); });
+          o.grasp_table = std::make_shared<const GraspTable>(
+              MergeGraspTables(BuiltinGraspTable(), ParseGraspTable(text, grasp_table->string())));
+        }
         std::string why;
         if (!o.IsValid(&why)) Fail("generate: {}", why);
         const long total = long(o.classes.size()) * o.actions * o.action.frames *
@@ -152,8 +162,10 @@ void BindDataset(py::module_& m) {
       py::arg("elevations") = py::none(), py::arg("actions") = py::none(), py::arg("frames") = py::none(),
       py::arg("size") = py::none(), py::arg("seed") = py::none(), py::arg("dataset") = "paper",
       py::arg("hand") = py::none(), py::arg("threads") = 0, py::arg("noise_deg") = py::none(),
-      py::arg("supersample") = py::none(), py::arg("render_object") = false, py::arg("progress") = true,
-      "The synthetic data set, as `grasptune generate` (arguments left out take the data set's values).");
+      py::arg("supersample") = py::none(), py::arg("render_object") = false, py::arg("grasp_table") = py::none(),
+      py::arg("progress") = true,
+      "The synthetic data set, as `grasptune generate` (arguments left out take the data set's values);\n"
+      "grasp_table: a JSON grasp table (as --grasp-table) whose classes add to or replace the built-in ones.");
 
   m.def(
       "save_dataset",

@@ -46,6 +46,9 @@ struct GenerateSettings {
   int actions = 0, frames = 0, width = 0, height = 0;
   std::int64_t seed = -1;
   int threads = 0;
+  // A JSON grasp table (README, "Grasp tables") whose classes add to or
+  // replace the built-in ones; empty: the built-in classes only.
+  std::string grasp_table;
 };
 DataSet Generate(const GenerateSettings& settings);
 DataSet ReadDataSet(const std::string& path);

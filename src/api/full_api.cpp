@@ -7,6 +7,7 @@
 #include "experiments/bank_builder.h"
 #include "experiments/experiment.h"
 #include "experiments/presets.h"
+#include "grasp/grasp_table_json.h"
 #include "grasptune/grasptune.h"
 
 namespace grasptune::api {
@@ -74,6 +75,7 @@ DataSet Generate(const GenerateSettings& s) {
     if (s.height > 0) o.render.height = s.height;
     if (s.seed >= 0) o.seed = std::uint64_t(s.seed);
     o.threads = s.threads;
+    if (!s.grasp_table.empty()) o.grasp_table = std::make_shared<const GraspTable>(LoadGraspTable(s.grasp_table));
     std::string why;
     if (!o.IsValid(&why)) Fail("generate: {}", why);
     return Wrap(GenerateDataset(o), "<generated>");

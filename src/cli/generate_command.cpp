@@ -5,6 +5,7 @@
 #include "dataset/dataset_presets.h"
 #include "dataset/generator.h"
 #include "grasp/grasp_class.h"
+#include "grasp/grasp_table_json.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/progress.h"
@@ -20,6 +21,7 @@ struct GenerateArgs {
   std::string elevations = "0";
   std::string size = "98x135";
   std::string output;
+  std::string grasp_table;
   bool quiet = false;
 };
 
@@ -28,6 +30,7 @@ std::string ClassHelp() {
   for (const auto& c : GraspClasses()) out += "\n  " + c.name + ": " + c.description;
   out += "\n--dataset paper knows:";
   for (const auto& c : GraspClasses(GraspProtocol::kPaper)) out += "\n  " + c.name + ": " + c.description;
+  out += "\n--grasp-table FILE adds classes (or replaces these)";
   return out;
 }
 
@@ -48,6 +51,7 @@ GenerateOptions Resolve(const CLI::App& cmd, const GenerateArgs& args, const Gen
   if (has("--noise-deg")) o.action.sensor_noise_deg = given.action.sensor_noise_deg;
   if (has("--supersample")) o.render.supersample = given.render.supersample;
   if (has("--render-object")) o.render_object = given.render_object;
+  if (has("--grasp-table")) o.grasp_table = std::make_shared<const GraspTable>(LoadGraspTable(args.grasp_table));
   return o;
 }
 
@@ -122,6 +126,9 @@ void AddGenerateCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--render-object", options->render_object,
                 "Render the grasped object too (off: the hand alone, as in the paper)");
+  cmd->add_option("--grasp-table", args->grasp_table,
+                  "JSON grasp table (README, \"Grasp tables\"; e.g. examples/grasp_tripod.json): its classes "
+                  "are added to the built-in ones, or replace those of the same name");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");
   cmd->add_option("-o,--output", args->output, "Output HDF5 file")->required();
   cmd->callback([cmd, args, options] { RunGenerate(*args, Resolve(*cmd, *args, *options)); });

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -20,6 +21,7 @@
 #include "dataset/dataset_presets.h"
 #include "dataset/generator.h"
 #include "experiments/baseline.h"
+#include "grasp/grasp_table_json.h"
 #include "experiments/paper_results.h"
 #include "experiments/presets.h"
 #include "experiments/protocol.h"
@@ -39,7 +41,7 @@ struct ReproduceArgs {
   std::string datasets, methods, presets = "best,paper", views, split = "5/5/10", experiments;
   uint64_t seed = 1;
   int threads = 0, repeats = 5, actions = 0, frames = 0, components = 30;
-  std::string features = "pca";
+  std::string features = "pca", grasp_table;
   bool quick = false, quiet = false, fresh = false;
 };
 
@@ -53,6 +55,7 @@ GenerateOptions DatasetOptions(const std::string& name, const ReproduceArgs& a) 
   if (!a.views.empty()) g.azimuths_deg = ParseRange(a.views, "--views");
   if (a.actions > 0) g.actions = a.actions;
   if (a.frames > 0) g.action.frames = a.frames;
+  if (!a.grasp_table.empty()) g.grasp_table = std::make_shared<const GraspTable>(LoadGraspTable(a.grasp_table));
   std::string why;
   if (!g.IsValid(&why)) Fail("reproduce: data set '{}': {}", name, why);
   return g;
@@ -355,6 +358,9 @@ void AddReproduceCommand(CLI::App& app) {
   cmd->add_option("--features", a->features, FeatureHelp())->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--hand", a->hand, "Hand model (glTF; default data/hand/right.glb)");
+  cmd->add_option("--grasp-table", a->grasp_table,
+                  "JSON grasp table (README, \"Grasp tables\") whose classes replace the built-in ones of the "
+                  "same name (the data sets' PG and WH) or add to them");
   cmd->add_flag("--quick", a->quick, "One grid point per network and short training (a smoke test, not the paper)");
   cmd->add_flag("--fresh", a->fresh,
                 "Recompute every run even where --cache holds it finished (data sets are still reused)");

@@ -46,7 +46,7 @@ Dataset GenerateDataset(const GenerateOptions& options, GenerateSummary* summary
   ParallelFor(num_actions, threads, [&](long a) {
     const std::string& name = options.classes[a / per_class];
     std::mt19937_64 rng(ActionSeed(options.seed, name, int(a % per_class)));
-    actions[a] = GenerateAction(hand, FindGraspClass(name, options.action.protocol), options.action, rng);
+    actions[a] = GenerateAction(hand, options.table().Get(name, options.action.protocol), options.action, rng);
     GT_CHECK(long(actions[a].frames.size()) == num_frames);
     if (options.render_object) objects[a] = actions[a].object.Tessellate();
   });

@@ -3,11 +3,13 @@
 // actions, each rendered from every (azimuth, elevation) view.
 // Same options and seed give the same bytes whatever the thread count.
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "dataset/dataset.h"
 #include "grasp/action.h"
+#include "grasp/grasp_table.h"
 #include "render/renderer.h"
 
 namespace grasptune {
@@ -23,7 +25,13 @@ struct GenerateOptions {
   uint64_t seed = 1;
   std::string hand_path;  // empty: HandModel::DefaultPath()
   int threads = 0;        // 0: all cores
+  // The classes `classes` names: null for the built-in table, else the
+  // built-in table merged with a user's file (LoadGraspTable). With a table
+  // the definition of every generated class goes into ToJson(), so the data
+  // set records what was generated.
+  std::shared_ptr<const GraspTable> grasp_table;
 
+  const GraspTable& table() const;  // *grasp_table, or the built-in one
   bool IsValid(std::string* error) const;
   std::string ToJson() const;  // stored in the file; also the cache key
 };

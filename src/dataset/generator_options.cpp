@@ -6,16 +6,11 @@
 
 #include "dataset/generator.h"
 #include "grasp/grasp_class.h"
+#include "grasp/grasp_table_json.h"
 
 namespace grasptune {
 
-namespace {
-std::string KnownClasses(GraspProtocol protocol) {
-  std::string out;
-  for (const auto& c : GraspClasses(protocol)) out += (out.empty() ? "" : ", ") + c.name;
-  return out;
-}
-}  // namespace
+const GraspTable& GenerateOptions::table() const { return grasp_table ? *grasp_table : BuiltinGraspTable(); }
 
 bool GenerateOptions::IsValid(std::string* error) const {
   auto fail = [&](std::string message) {
@@ -23,14 +18,13 @@ bool GenerateOptions::IsValid(std::string* error) const {
     return false;
   };
   const GraspProtocol protocol = action.protocol;
-  if (classes.empty()) return fail("no grasp classes given (known: " + KnownClasses(protocol) + ")");
+  const GraspTable& t = table();
+  if (classes.empty()) return fail("no grasp classes given (known: " + t.KnownNames(protocol) + ")");
   std::set<std::string> seen;
   for (const auto& name : classes) {
-    bool known = false;
-    for (const auto& c : GraspClasses(protocol)) known = known || c.name == name;
-    if (!known)
+    if (!t.Find(name, protocol))
       return fail(fmt::format("unknown grasp class '{}' for the {} data set (known: {})", name,
-                              GraspProtocolToString(protocol), KnownClasses(protocol)));
+                              GraspProtocolToString(protocol), t.KnownNames(protocol)));
     if (!seen.insert(name).second) return fail(fmt::format("grasp class '{}' given twice", name));
   }
   if (azimuths_deg.empty()) return fail("no view azimuths given (empty view range)");
@@ -77,6 +71,14 @@ std::string GenerateOptions::ToJson() const {
   j["render_object"] = render_object;
   j["seed"] = seed;
   j["hand"] = hand_path.empty() ? std::string("default") : hand_path;
+  // Only with a user's table, so that the built-in data sets (and their
+  // cache keys) stay as they were.
+  if (grasp_table) {
+    nlohmann::json defs = nlohmann::json::array();
+    for (const auto& name : classes)
+      if (const GraspClass* g = grasp_table->Find(name, action.protocol)) defs.push_back(GraspClassToJson(*g));
+    j["grasp_classes"] = defs;
+  }
   return j.dump();
 }
 

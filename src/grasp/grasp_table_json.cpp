@@ -1,9 +1,13 @@
 #include "grasp/grasp_table_json.h"
 
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <cmath>
 #include <set>
 #include <string_view>
+
+#include <fmt/ranges.h>
 
 #include "util/atomic_file.h"
 #include "util/error.h"
