@@ -245,6 +245,10 @@ GraspTable ParseGraspTable(const std::string& text, const std::string& source) {
     std::string why = e.what();
     if (auto colon = why.rfind(": "); colon != std::string::npos) why = why.substr(colon + 2);
     Fail("grasp table {}: not valid JSON at line {}, column {}: {}", source, line, column, why);
+  } catch (const json::exception& e) {  // a number too large for a double, for one
+    std::string why = e.what();
+    if (auto bracket = why.find("] "); bracket != std::string::npos) why = why.substr(bracket + 2);
+    Fail("grasp table {}: not valid JSON: {}", source, why);
   }
   if (!j.is_object()) Fail("grasp table {}: expected a JSON object, got {}", source, j.type_name());
   for (const auto& [key, value] : j.items())
