@@ -255,6 +255,13 @@ add_test(NAME cli_interrupt_and_reuse
                  ${CMAKE_SOURCE_DIR}/data/hand/right.glb ${CMAKE_BINARY_DIR}/test-interrupt)
 set_tests_properties(cli_interrupt_and_reuse PROPERTIES TIMEOUT 300)
 
+# A user's grasp class (examples/grasp_tripod.json) through generate, train,
+# estimate and eval; bad tables exit 1 naming file, class and field.
+add_test(NAME cli_grasp_table
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/cli/grasp_table_test.py $<TARGET_FILE:grasptune>
+                 ${CMAKE_SOURCE_DIR}/data/hand/right.glb ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-grasp-table)
+set_tests_properties(cli_grasp_table PROPERTIES TIMEOUT 300)
+
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*_bench.cpp)
 if(bench_srcs AND GRASPTUNE_TESTS)
   add_executable(grasptune_bench ${bench_srcs})
