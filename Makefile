@@ -61,7 +61,7 @@ test-sanitize:
 fuzz:
 	@GRASPTUNE_WITH_CLANG=1 bash scripts/setup
 	@cmake -S . -B build-fuzz $(SAN_CMAKE) -DGRASPTUNE_FUZZ=ON -DGRASPTUNE_TESTS=OFF > build-fuzz.configure.log 2>&1 || { cat build-fuzz.configure.log; exit 1; }
-	@cmake --build build-fuzz -j $(JOBS) --target fuzz_archive fuzz_hdf5 fuzz_gltf fuzz_png fuzz_options
+	@cmake --build build-fuzz -j $(JOBS) --target fuzz_archive fuzz_hdf5 fuzz_gltf fuzz_png fuzz_options fuzz_grasp_table
 	@bash scripts/fuzz build-fuzz $(FUZZ_SECONDS)
 
 clean:
