@@ -139,6 +139,18 @@ enable_testing()
 grasptune_module(util DEPS Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt PNG::PNG OpenMP::OpenMP_CXX)
 grasptune_module(hand DEPS gt_util TinyGLTF::TinyGLTF)
 grasptune_module(grasp DEPS gt_hand)
+# The built-in grasp classes: data/grasp_classes.json compiled into gt_grasp as
+# a string (so the library needs no data files at run time), re-embedded
+# whenever the file changes.
+set(gt_grasp_json ${CMAKE_SOURCE_DIR}/data/grasp_classes.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${gt_grasp_json})
+file(READ ${gt_grasp_json} GT_GRASP_TABLE_JSON)
+string(FIND "${GT_GRASP_TABLE_JSON}" ")gtjson\"" gt_delimiter_at)
+if(NOT gt_delimiter_at EQUAL -1)
+  message(FATAL_ERROR "data/grasp_classes.json contains the raw-string delimiter )gtjson\"")
+endif()
+configure_file(cmake/builtin_grasp_table.cpp.in ${CMAKE_BINARY_DIR}/generated/grasp/builtin_grasp_table.cpp @ONLY)
+target_sources(gt_grasp PRIVATE ${CMAKE_BINARY_DIR}/generated/grasp/builtin_grasp_table.cpp)
 grasptune_module(render DEPS gt_hand)
 grasptune_module(dataset DEPS gt_grasp gt_render hdf5::hdf5 ZLIB::ZLIB)
 grasptune_module(features DEPS gt_util gt_nn)
@@ -202,6 +214,9 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/grasptuneConfigVersion.cmak
 install(FILES ${CMAKE_BINARY_DIR}/grasptuneConfig.cmake ${CMAKE_BINARY_DIR}/grasptuneConfigVersion.cmake
         DESTINATION ${gt_cmake_dir})
 install(FILES data/hand/right.glb data/hand/LICENSE.md DESTINATION ${CMAKE_INSTALL_DATADIR}/grasptune/hand OPTIONAL)
+# The built-in grasp classes (compiled in; installed as a start for one's own
+# --grasp-table file) and the example table.
+install(FILES data/grasp_classes.json examples/grasp_tripod.json DESTINATION ${CMAKE_INSTALL_DATADIR}/grasptune)
 
 # End to end: `grasptune reproduce` on a tiny set (6 actions, views 0 and 20,
 # 8 frames, split 2/1/3, quick grid, 2 repeats, both data sets, every method),
@@ -239,6 +254,13 @@ add_test(NAME cli_interrupt_and_reuse
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/cli/interrupt_test.py $<TARGET_FILE:grasptune>
                  ${CMAKE_SOURCE_DIR}/data/hand/right.glb ${CMAKE_BINARY_DIR}/test-interrupt)
 set_tests_properties(cli_interrupt_and_reuse PROPERTIES TIMEOUT 300)
+
+# A user's grasp class (examples/grasp_tripod.json) through generate, train,
+# estimate and eval; bad tables exit 1 naming file, class and field.
+add_test(NAME cli_grasp_table
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/cli/grasp_table_test.py $<TARGET_FILE:grasptune>
+                 ${CMAKE_SOURCE_DIR}/data/hand/right.glb ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-grasp-table)
+set_tests_properties(cli_grasp_table PROPERTIES TIMEOUT 300)
 
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*_bench.cpp)
 if(bench_srcs AND GRASPTUNE_TESTS)
