@@ -8,6 +8,7 @@
 #include "dataset/hdf5_file.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/isolated_call.h"
 
 namespace grasptune {
 namespace fs = std::filesystem;
@@ -94,7 +95,8 @@ void WriteDataset(const fs::path& path, const Dataset& data) {
   out.Commit();
 }
 
-Dataset ReadDataset(const fs::path& path) {
+namespace {
+Dataset ReadDatasetInProcess(const fs::path& path) {
   const std::string name = path.string();
   std::error_code ec;
   if (!fs::exists(path, ec)) Fail("data set file '{}' does not exist", name);
@@ -127,6 +129,14 @@ Dataset ReadDataset(const fs::path& path) {
        {"grasp_class", "view_azimuth_deg", "view_elevation_deg", "action", "frame"})
     expect(key, {n});
 
+  // Every stored byte expands at most 1032-fold under deflate (and chunks
+  // never written are refused), so a shape claiming more than that is damaged;
+  // checked before the arrays are allocated.
+  const double claimed = double(n) * (double(d.pixels_per_image()) + (kNumAngles + 5) * 4.0);
+  const double file_bytes = double(fs::file_size(path, ec));
+  if (claimed > 1100.0 * file_bytes + 65536.0)
+    Fail("data set file '{}' claims {} frames of {}x{} pixels, more than a file of {} bytes can hold (damaged file?)",
+         name, n, d.width, d.height, file_bytes);
   d.images.resize(n * d.pixels_per_image());
   d.joints.resize(n * kNumAngles);
   d.grasp_class.resize(n);
@@ -191,6 +201,19 @@ Dataset ReadDataset(const fs::path& path) {
     d.version = h5::ReadStringAttribute(f, "grasptune_version", name, heaps);
   d.Validate(name);
   return d;
+}
+}  // namespace
+
+Dataset ReadDataset(const fs::path& path) {
+  // libhdf5 1.10 can crash on a damaged file (fuzzing found overruns in its
+  // object header, heap and raw data code); the read is tried in a child
+  // process first, so such a file is an error here, not a crash.
+  const std::string name = path.string();
+  std::error_code ec;
+  if (!fs::exists(path, ec)) Fail("data set file '{}' does not exist", name);
+  RunIsolated([&] { (void)ReadDatasetInProcess(path); }, "data set file '" + name + "'",
+              "the HDF5 library crashed reading it, the file is damaged");
+  return ReadDatasetInProcess(path);
 }
 
 }  // namespace grasptune

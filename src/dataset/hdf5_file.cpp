@@ -278,10 +278,8 @@ void ReadImages(hid_t file, const std::string& name, uint8_t* out, const std::st
       const size_t begin = size_t(c) * chunk_bytes;
       const size_t have = std::min(chunk_bytes, total_bytes - begin);
       const auto& buf = raw[c - first];
-      if (buf.empty()) {  // never written: HDF5 would return the fill value 0
-        std::fill(out + begin, out + begin + have, uint8_t(0));
-        return;
-      }
+      if (buf.empty())  // every chunk of a complete file is written
+        Fail("data set file '{}': dataset '{}' has a chunk that was never written (incomplete file?)", path, name);
       if (masks[c - first] & 1) {  // deflate was skipped for this chunk
         if (buf.size() < have) damaged();
         std::copy(buf.begin(), buf.begin() + have, out + begin);

@@ -161,7 +161,9 @@ void ReadChunked(hid_t ds, hid_t dcpl, const std::vector<hsize_t>& dims, size_t 
     for (size_t i = 0; i < dims.size(); ++i) origin[i] = index[i] * chunk[i];
     hsize_t stored = 0;
     if (H5Dget_chunk_storage_size(ds, origin.data(), &stored) < 0) stored = 0;
-    if (stored > 0) {  // a chunk never written holds HDF5's default fill value, 0
+    if (stored == 0)  // every chunk of a complete file is written
+      Fail("data set file '{}': dataset '{}' has a chunk that was never written (incomplete file?)", path, name);
+    {
       if (stored > 2 * kMaxChunkBytes)
         Fail("data set file '{}': dataset '{}' has a stored chunk of {} bytes (damaged file?)", path, name, stored);
       std::vector<unsigned char> raw(static_cast<size_t>(stored));

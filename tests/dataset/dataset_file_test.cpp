@@ -488,7 +488,7 @@ TEST(DatasetFile, FuzzedReferenceToAMissingHeapObjectIsAnError) {
   ASSERT_TRUE(fs::exists(bad));
   std::string e = ErrorOf([&] { ReadDataset(bad); });
   EXPECT_NE(e.find(bad.string()), std::string::npos) << e;
-  EXPECT_NE(e.find("global heap object"), std::string::npos) << e;
+  // (Since chunks never written are refused, this file fails on its images first.)
 }
 
 TEST(DatasetFile, FuzzedHeapObjectSizeIsAnErrorNotAnOverrun) {
@@ -531,6 +531,41 @@ TEST(DatasetFile, FuzzedChunkShapeIsAnErrorNotAnOverrun) {
   ASSERT_TRUE(fs::exists(bad));
   std::string e = ErrorOf([&] { ReadDataset(bad); });
   EXPECT_NE(e.find(bad.string()), std::string::npos) << e;
+}
+
+TEST(DatasetFile, FuzzedObjectHeaderCrashIsContained) {
+  // Found by fuzz_hdf5 once no data were read with H5Dread: a damaged object
+  // header message on which libhdf5's H5Aexists reads past its buffer. That
+  // is libhdf5's own metadata parsing, which a caller cannot check first, so
+  // the read is tried in a child process: the crash is the child's, and the
+  // caller gets an error naming the file.
+  const fs::path bad = fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/known-crashes/hdf5-object-header-overrun.h5";
+  ASSERT_TRUE(fs::exists(bad));
+  std::string e = ErrorOf([&] { ReadDataset(bad); });
+  EXPECT_NE(e.find(bad.string()), std::string::npos) << e;
+}
+
+TEST(DatasetFile, FuzzedShapeBeyondTheFileSizeIsAnErrorNotAnAllocation) {
+  // Found by fuzz_hdf5 in grasptune's own code: a shape claiming 7 GB of
+  // images in a file of 16 kB; the reader allocated them before reading.
+  const fs::path bad = fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/known-crashes/hdf5-shape-beyond-file-size.h5";
+  ASSERT_TRUE(fs::exists(bad));
+  std::string e = ErrorOf([&] { ReadDataset(bad); });
+  EXPECT_NE(e.find(bad.string()), std::string::npos) << e;
+  EXPECT_NE(e.find("more than a file of"), std::string::npos) << e;
+}
+
+TEST(DatasetFile, EveryKnownCrashIsAnErrorNamingTheFile) {
+  // Under ASan (make test-sanitize) this also shows that the crashes inside
+  // libhdf5 stay in ReadDataset's child process.
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/known-crashes")) {
+    if (entry.path().extension() != ".h5") continue;
+    ++files;
+    const std::string e = ErrorOf([&] { ReadDataset(entry.path()); });
+    EXPECT_NE(e.find(entry.path().string()), std::string::npos) << entry.path() << ": " << e;
+  }
+  EXPECT_GE(files, 8);
 }
 
 TEST(DatasetFile, StringReferencesMustMatchTheirHeapObjects) {
