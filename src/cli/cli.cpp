@@ -99,7 +99,10 @@ int RunCli(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; every usage error (unknown option, missing
+    // or malformed argument) exits 1 like any other bad input, not with
+    // CLI11's own codes (105-115).
+    return app.exit(e) == 0 ? 0 : 1;
   } catch (const Error& e) {
     std::fprintf(stderr, "grasptune: error: %s\n", e.what());
     return 1;

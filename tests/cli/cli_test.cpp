@@ -264,6 +264,18 @@ TEST(TrainCommand, UnknownPresetIsAnError) {
   EXPECT_FALSE(fs::exists(model));
 }
 
+TEST(Cli, UsageErrorsExitOneAndHelpExitsZero) {
+  const fs::path out = Dir() / "usage.h5";
+  EXPECT_EQ(RunArgs({"generate", "-o", out.string(), "--no-such-option"}), 1);
+  EXPECT_EQ(RunArgs({"generate", "--classes", "PG"}), 1);  // -o missing
+  EXPECT_EQ(RunArgs({"generate", "-o", out.string(), "--actions", "many"}), 1);
+  EXPECT_EQ(RunArgs({"no-such-command"}), 1);
+  EXPECT_EQ(RunArgs({}), 1);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(RunArgs({"generate", "--help"}), 0);
+  EXPECT_EQ(RunArgs({"--version"}), 0);
+}
+
 // Removes the scratch directory when all tests are done.
 class CleanUp : public ::testing::Environment {
  public:
