@@ -357,3 +357,19 @@ TEST(BankTraining, SharedSkipPathHelpsAModuleWithFewFrames) {
 
 }  // namespace
 }  // namespace grasptune
+
+namespace grasptune {
+namespace {
+// The fuzzers' seeds must be valid inputs of today's readers: a format change
+// that left the model seed stale once made fuzz_archive meet nothing but the
+// version check (140 edges in 7.5 million runs).
+TEST(FuzzSeeds, ModelSeedsLoad) {
+  int seeds = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(GRASPTUNE_SOURCE_DIR) / "fuzz/corpus/archive")) {
+    ++seeds;
+    EXPECT_NO_THROW(ModuleBank::Load(entry.path())) << entry.path();
+  }
+  EXPECT_GE(seeds, 1);
+}
+}  // namespace
+}  // namespace grasptune

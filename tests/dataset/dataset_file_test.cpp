@@ -623,3 +623,16 @@ TEST(DatasetFile, DamagedGlobalHeapSizesAreErrors) {
 
 }  // namespace
 }  // namespace grasptune
+
+namespace grasptune {
+namespace {
+TEST(FuzzSeeds, DataSetSeedsLoad) {  // see FuzzSeeds.ModelSeedsLoad in tests/bank
+  int seeds = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/corpus/hdf5")) {
+    ++seeds;
+    EXPECT_NO_THROW(ReadDataset(entry.path())) << entry.path();
+  }
+  EXPECT_GE(seeds, 1);
+}
+}  // namespace
+}  // namespace grasptune
