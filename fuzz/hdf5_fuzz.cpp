@@ -11,7 +11,7 @@
 #include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  ::setenv("GRASPTUNE_NO_ISOLATION", "1", 1);
+  ::setenv("GRASPTUNE_NO_ISOLATION", "1", 0);  // GRASPTUNE_NO_ISOLATION=0 fuzzes the isolated read
   return 0;
 }
 
