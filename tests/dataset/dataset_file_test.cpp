@@ -460,13 +460,20 @@ std::string Slurp(const fs::path& p) {
 
 void Spit(const fs::path& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
 
+// The error ReadDataset gives for fuzz/known-crashes/<name>, which must exist
+// and be named in the message (empty if no error: the test then fails).
+std::string KnownCrashError(const std::string& name) {
+  const fs::path path = fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/known-crashes" / name;
+  EXPECT_TRUE(fs::exists(path)) << path;
+  const std::string e = ErrorOf([&] { ReadDataset(path); });
+  EXPECT_NE(e.find(path.string()), std::string::npos) << e;
+  return e;
+}
+
 TEST(DatasetFile, FuzzedGlobalHeapIsAnErrorNotACrash) {
   // Found by fuzz_hdf5: a string's global heap object claims about 2^64
   // bytes; libhdf5 1.10 copied that many inside H5Aread.
-  const fs::path crash = fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/known-crashes/hdf5-vlen-string-global-heap.h5";
-  ASSERT_TRUE(fs::exists(crash));
-  std::string e = ErrorOf([&] { ReadDataset(crash); });
-  EXPECT_NE(e.find(crash.string()), std::string::npos) << e;
+  const std::string e = KnownCrashError("hdf5-vlen-string-global-heap.h5");
   EXPECT_NE(e.find("global heap object"), std::string::npos) << e;
 }
 
@@ -474,20 +481,14 @@ TEST(DatasetFile, FuzzedZeroSizeFreeSpaceIsAnErrorNotAHang) {
   // Found by fuzz_hdf5 once the first was guarded: a free-space object of
   // size 0 in the global heap, on which libhdf5's walk of the collection
   // never advances (H5HG_read never returned).
-  const fs::path hang = fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/known-crashes/hdf5-global-heap-zero-free-space.h5";
-  ASSERT_TRUE(fs::exists(hang));
-  std::string e = ErrorOf([&] { ReadDataset(hang); });
-  EXPECT_NE(e.find(hang.string()), std::string::npos) << e;
+  const std::string e = KnownCrashError("hdf5-global-heap-zero-free-space.h5");
   EXPECT_NE(e.find("shorter than its own header"), std::string::npos) << e;
 }
 
 TEST(DatasetFile, FuzzedReferenceToAMissingHeapObjectIsAnError) {
   // Found by fuzz_hdf5 next: sound collections, but a string's reference
   // names an object that is not there; libhdf5 followed it (SEGV in H5HG_read).
-  const fs::path bad = fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/known-crashes/hdf5-vlen-reference-to-missing-object.h5";
-  ASSERT_TRUE(fs::exists(bad));
-  std::string e = ErrorOf([&] { ReadDataset(bad); });
-  EXPECT_NE(e.find(bad.string()), std::string::npos) << e;
+  KnownCrashError("hdf5-vlen-reference-to-missing-object.h5");
   // (Since chunks never written are refused, this file fails on its images first.)
 }
 
@@ -497,19 +498,13 @@ TEST(DatasetFile, FuzzedHeapObjectSizeIsAnErrorNotAnOverrun) {
   // string object copied about 2^64 bytes (memcpy-param-overlap in
   // H5HG_read). Since then libhdf5 never follows a string reference: the
   // strings come from the checked copy of the heap.
-  const fs::path bad = fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/known-crashes/hdf5-vlen-string-huge-object-size.h5";
-  ASSERT_TRUE(fs::exists(bad));
-  std::string e = ErrorOf([&] { ReadDataset(bad); });
-  EXPECT_NE(e.find(bad.string()), std::string::npos) << e;
+  KnownCrashError("hdf5-vlen-string-huge-object-size.h5");
 }
 
 TEST(DatasetFile, FuzzedMillionsOfChunksIsAnErrorNotAnOutOfMemory) {
   // Found by fuzz_hdf5: an image dataset whose chunk shape makes millions of
   // chunks; libhdf5's H5Dread allocated gigabytes of bookkeeping for them.
-  const fs::path bad = fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/known-crashes/hdf5-millions-of-chunks.h5";
-  ASSERT_TRUE(fs::exists(bad));
-  std::string e = ErrorOf([&] { ReadDataset(bad); });
-  EXPECT_NE(e.find(bad.string()), std::string::npos) << e;
+  const std::string e = KnownCrashError("hdf5-millions-of-chunks.h5");
   EXPECT_NE(e.find("chunks"), std::string::npos) << e;
 }
 
@@ -517,20 +512,14 @@ TEST(DatasetFile, FuzzedHugeMetadataSizeIsAnError) {
   // Found by fuzz_hdf5: a metadata entry claiming about 2^51 bytes, which
   // libhdf5's cache tries to allocate (H5C_protect). malloc refuses it and
   // libhdf5 fails; the reader must turn that into an error naming the file.
-  const fs::path bad = fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/known-crashes/hdf5-metadata-claims-2-pow-51-bytes.h5";
-  ASSERT_TRUE(fs::exists(bad));
-  std::string e = ErrorOf([&] { ReadDataset(bad); });
-  EXPECT_NE(e.find(bad.string()), std::string::npos) << e;
+  KnownCrashError("hdf5-metadata-claims-2-pow-51-bytes.h5");
 }
 
 TEST(DatasetFile, FuzzedChunkShapeIsAnErrorNotAnOverrun) {
   // Found by fuzz_hdf5: image chunks declared (9, 12300, 16) for images of
   // (9, 12, 16); libhdf5's H5Dread copied past its buffer (SEGV in
   // H5VM_memcpyvv). Since then no dataset is read with H5Dread.
-  const fs::path bad = fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/known-crashes/hdf5-chunk-larger-than-stored.h5";
-  ASSERT_TRUE(fs::exists(bad));
-  std::string e = ErrorOf([&] { ReadDataset(bad); });
-  EXPECT_NE(e.find(bad.string()), std::string::npos) << e;
+  KnownCrashError("hdf5-chunk-larger-than-stored.h5");
 }
 
 TEST(DatasetFile, FuzzedObjectHeaderCrashIsContained) {
@@ -539,19 +528,13 @@ TEST(DatasetFile, FuzzedObjectHeaderCrashIsContained) {
   // is libhdf5's own metadata parsing, which a caller cannot check first, so
   // the read is tried in a child process: the crash is the child's, and the
   // caller gets an error naming the file.
-  const fs::path bad = fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/known-crashes/hdf5-object-header-overrun.h5";
-  ASSERT_TRUE(fs::exists(bad));
-  std::string e = ErrorOf([&] { ReadDataset(bad); });
-  EXPECT_NE(e.find(bad.string()), std::string::npos) << e;
+  KnownCrashError("hdf5-object-header-overrun.h5");
 }
 
 TEST(DatasetFile, FuzzedShapeBeyondTheFileSizeIsAnErrorNotAnAllocation) {
   // Found by fuzz_hdf5 in grasptune's own code: a shape claiming 7 GB of
   // images in a file of 16 kB; the reader allocated them before reading.
-  const fs::path bad = fs::path(GRASPTUNE_SOURCE_DIR) / "fuzz/known-crashes/hdf5-shape-beyond-file-size.h5";
-  ASSERT_TRUE(fs::exists(bad));
-  std::string e = ErrorOf([&] { ReadDataset(bad); });
-  EXPECT_NE(e.find(bad.string()), std::string::npos) << e;
+  const std::string e = KnownCrashError("hdf5-shape-beyond-file-size.h5");
   EXPECT_NE(e.find("more than a file of"), std::string::npos) << e;
 }
 
