@@ -12,6 +12,8 @@ void CheckImages(const std::string& what, const Eigen::Ref<const RowMatrixXf>& i
 void CheckTransformShapes(const std::string& what, const Eigen::Ref<const RowMatrixXf>& images,
                           const Eigen::Ref<RowMatrixXf>& out, int pixels, int dim);
 // Column means in double (a float running sum over 3,000 images loses digits).
-Eigen::VectorXf ColumnMeans(const Eigen::Ref<const RowMatrixXf>& images);
+// Each column is summed in row order by one thread, so the bytes do not
+// depend on `threads` (blocks of columns are shared among that many threads).
+Eigen::VectorXf ColumnMeans(const Eigen::Ref<const RowMatrixXf>& images, int threads = 1);
 
 }  // namespace grasptune

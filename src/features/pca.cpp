@@ -1,22 +1,29 @@
 #include "features/pca.h"
 
 #include <Eigen/Dense>
+#include <omp.h>
+
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "features/image_checks.h"
 #include "features/top_eigen.h"
 #include "nn/random.h"
 #include "nn/single_thread.h"
 #include "util/error.h"
+#include "util/parallel.h"
 
 namespace grasptune {
 namespace {
 
+using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 // Orthonormalises the rows of b in place (modified Gram-Schmidt in double).
 // A row with (numerically) no length left, i.e. a zero-variance direction, is
 // replaced by a random direction orthogonal to the others so the basis stays
-// orthonormal.
-void OrthonormalizeRows(Eigen::MatrixXd& b, std::mt19937_64& rng) {
+// orthonormal. Row-major, so every dot product runs over contiguous memory.
+void OrthonormalizeRows(RowMatrixXd& b, std::mt19937_64& rng) {
   for (Eigen::Index i = 0; i < b.rows(); ++i) {
     const double original = b.row(i).norm();
     for (int pass = 0; pass < 2; ++pass)
@@ -32,24 +39,111 @@ void OrthonormalizeRows(Eigen::MatrixXd& b, std::mt19937_64& rng) {
   }
 }
 
-// B B^T in double (m x m, m = B.rows()), from float products made one block
-// of 256 columns at a time: only the lower triangle is computed, then
-// mirrored. Peak memory is the double result plus one m x 256 float block.
-template <typename B>
-Eigen::MatrixXd LowerGramToDouble(const B& b) {
-  const Eigen::Index m = b.rows();
-  constexpr Eigen::Index kBlock = 256;
-  Eigen::MatrixXd out(m, m);
-  Eigen::MatrixXf block;
-  for (Eigen::Index j0 = 0; j0 < m; j0 += kBlock) {
-    const Eigen::Index cols = std::min(kBlock, m - j0), rows = m - j0;
-    block.resize(rows, cols);
-    block.noalias() = b.middleRows(j0, rows) * b.middleRows(j0, cols).transpose();
-    out.block(j0, j0, rows, cols) = block.cast<double>();
+// A fixed split of [0, size) into count pieces of at most `target`, each a
+// multiple of 8 long but the last. It depends only on size and target, never
+// on the thread count, which is what keeps the bytes the same.
+struct Blocks {
+  Blocks(Eigen::Index size, Eigen::Index target) : size(size) {
+    count = std::max<Eigen::Index>(1, (size + target - 1) / target);
+    step = ((size + count - 1) / count + 7) / 8 * 8;
+    count = (size + step - 1) / step;
   }
-  for (Eigen::Index j = 0; j < m; ++j)
-    for (Eigen::Index i = j + 1; i < m; ++i) out(j, i) = out(i, j);
+  Eigen::Index begin(Eigen::Index i) const { return i * step; }
+  Eigen::Index length(Eigen::Index i) const { return std::min(step, size - i * step); }
+  Eigen::Index size, count, step;
+};
+
+// The lower-triangle tiles (row block >= column block) of an m x m matrix
+// cut by `blocks`: the off-diagonal ones first (full products), then the
+// diagonal ones (half the work each), so a dynamic schedule ends balanced.
+std::vector<std::pair<Eigen::Index, Eigen::Index>> LowerTiles(const Blocks& blocks) {
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> tiles;
+  for (Eigen::Index j = 0; j < blocks.count; ++j)
+    for (Eigen::Index i = j + 1; i < blocks.count; ++i) tiles.emplace_back(i, j);
+  for (Eigen::Index i = 0; i < blocks.count; ++i) tiles.emplace_back(i, i);
+  return tiles;
+}
+
+constexpr Eigen::Index kTile = 256;  // Gram tile side
+constexpr Eigen::Index kDepth = 512;  // one pass: two 256 x 512 float panels, 1 MB (the L2 of a core)
+
+// Centred B B^T in double (m x m), where B is the centred data Xc (N x P,
+// Gram form, m = N) or Xc^T (covariance form, m = P). Each lower tile is one
+// work item, computed by one thread with single-threaded Eigen: it walks the
+// depth of the product (pixels, or images) in chunks of kDepth, centres its
+// two panels of each chunk into its own small buffers and adds their float
+// product in double, in chunk order. So every entry has the same arithmetic
+// whatever the thread count, there is one barrier, and no centred copy of
+// all the images is made (on these machines the first touch of 100 MB of
+// fresh memory costs more than a tenth of the products).
+Eigen::MatrixXd CentredGram(const Eigen::Ref<const RowMatrixXf>& x, const Eigen::VectorXf& mean, bool gram,
+                            int threads) {
+  const Eigen::Index m = gram ? x.rows() : x.cols(), depth = gram ? x.cols() : x.rows();
+  const Blocks cut(m, kTile), depth_cut(depth, kDepth);
+  const auto tiles = LowerTiles(cut);
+  Eigen::MatrixXd out(m, m);
+  ParallelFor(long(tiles.size()), threads, [&](long t) {
+    SingleThreadedEigen single_threaded;
+    const auto [bi, bj] = tiles[size_t(t)];
+    const Eigen::Index i0 = cut.begin(bi), ti = cut.length(bi);
+    const Eigen::Index j0 = cut.begin(bj), tj = cut.length(bj);
+    // Panels are m-block x depth-chunk, row-major (the chunk of B's rows).
+    RowMatrixXf a(ti, depth_cut.step), b(bi == bj ? 0 : tj, depth_cut.step);
+    auto panel = [&](RowMatrixXf& dst, Eigen::Index r0, Eigen::Index rows, Eigen::Index d0, Eigen::Index k) {
+      if (gram)  // images r0.., pixels d0..
+        dst.leftCols(k) = x.block(r0, d0, rows, k).rowwise() - mean.segment(d0, k).transpose();
+      else  // pixels r0.., images d0..
+        dst.leftCols(k) = (x.block(d0, r0, k, rows).rowwise() - mean.segment(r0, rows).transpose()).transpose();
+    };
+    Eigen::MatrixXf product(ti, tj);
+    auto dst = out.block(i0, j0, ti, tj);
+    for (Eigen::Index chunk = 0; chunk < depth_cut.count; ++chunk) {
+      const Eigen::Index d0 = depth_cut.begin(chunk), k = depth_cut.length(chunk);
+      panel(a, i0, ti, d0, k);
+      if (bi == bj) {
+        product.setZero();
+        product.selfadjointView<Eigen::Lower>().rankUpdate(a.leftCols(k));
+      } else {
+        panel(b, j0, tj, d0, k);
+        product.noalias() = a.leftCols(k) * b.leftCols(k).transpose();
+      }
+      for (Eigen::Index c = 0; c < tj; ++c) {
+        const Eigen::Index from = bi == bj ? c : 0;  // diagonal tiles: lower part only
+        if (chunk == 0)
+          dst.col(c).tail(ti - from) = product.col(c).tail(ti - from).cast<double>();
+        else
+          dst.col(c).tail(ti - from) += product.col(c).tail(ti - from).cast<double>();
+      }
+    }
+    // Mirror into the upper triangle.
+    if (bi != bj) {
+      out.block(j0, i0, tj, ti) = dst.transpose();
+    } else {
+      for (Eigen::Index c = 0; c < ti; ++c)
+        for (Eigen::Index r = c + 1; r < ti; ++r) out(i0 + c, i0 + r) = out(i0 + r, i0 + c);
+    }
+  });
   return out;
+}
+
+// Gram form: basis rows u^T Xc (D x P, before normalisation), a chunk of
+// pixels per work item, centred in the item's own buffer.
+RowMatrixXd GramBasis(const Eigen::Ref<const RowMatrixXf>& x, const Eigen::VectorXf& mean,
+                      const Eigen::MatrixXd& vectors, int threads) {
+  constexpr Eigen::Index kPixels = 256;
+  const Eigen::Index p = x.cols();
+  const Blocks cut(p, kPixels);
+  const Eigen::MatrixXf u = vectors.transpose().cast<float>();  // D x N
+  RowMatrixXd basis(u.rows(), p);
+  ParallelFor(long(cut.count), threads, [&](long b) {
+    SingleThreadedEigen single_threaded;
+    const Eigen::Index c0 = cut.begin(b), cols = cut.length(b);
+    const Eigen::MatrixXf centred = x.middleCols(c0, cols).rowwise() - mean.segment(c0, cols).transpose();
+    Eigen::MatrixXf part(u.rows(), cols);
+    part.noalias() = u * centred;
+    basis.middleCols(c0, cols) = part.cast<double>();
+  });
+  return basis;
 }
 
 }  // namespace
@@ -61,15 +155,18 @@ void Pca::Fit(const Eigen::Ref<const RowMatrixXf>& images, std::mt19937_64& rng)
   if (components_ > std::min(n, p))
     Fail("PCA: {} components requested but the {} images of {} pixels give at most {}", components_, n,
          p, std::min(n, p));
-  SingleThreadedEigen single_threaded;  // same bytes whatever the thread count
-  mean_ = ColumnMeans(images);
-  RowMatrixXf centred = images.rowwise() - mean_.transpose();
-  Eigen::MatrixXd basis;  // D x P
+  // Work is shared among the caller's threads in fixed blocks, each computed
+  // by one thread with single-threaded Eigen: the same bytes whatever the
+  // thread count.
+  const int threads = omp_get_max_threads();
+  SingleThreadedEigen single_threaded;
+  mean_ = ColumnMeans(images, threads);
   const bool gram = form_ == Form::kGram || (form_ == Form::kAuto && n <= p);
-  // B B^T with B = Xc (N x P, Gram form) or Xc^T (P x N, covariance form).
-  Eigen::MatrixXd g = gram ? LowerGramToDouble(centred) : LowerGramToDouble(centred.transpose());
+  Eigen::MatrixXd g = CentredGram(images, mean_, gram, threads);
   const double total = g.trace();
-  TopEigen top = TopEigenpairs(g, components_, rng, eigen_options_);
+  TopEigenOptions options = eigen_options_;
+  options.threads = threads;
+  TopEigen top = TopEigenpairs(g, components_, rng, options);
   if (!top.converged)
     Fail("PCA: the top {} eigenvectors of the {}x{} {} matrix did not converge in {} iterations "
          "(residual {:.3g}, tolerance {:.3g})",
@@ -77,13 +174,9 @@ void Pca::Fit(const Eigen::Ref<const RowMatrixXf>& images, std::mt19937_64& rng)
          eigen_options_.tolerance);
   g = Eigen::MatrixXd();  // free the m x m matrix before the basis is formed
   const Eigen::VectorXd values = top.values;
-  if (gram) {
-    // Eigenvectors u of the Gram matrix give basis rows u^T Xc / sqrt(lambda).
-    Eigen::MatrixXf u = top.vectors.transpose().cast<float>();  // D x N
-    basis = (u * centred).cast<double>();
-  } else {
-    basis = top.vectors.transpose();
-  }
+  // Gram eigenvectors u give basis rows u^T Xc / sqrt(lambda); covariance
+  // eigenvectors are the basis.
+  RowMatrixXd basis = gram ? GramBasis(images, mean_, top.vectors, threads) : RowMatrixXd(top.vectors.transpose());
   // The float products leave rows orthonormal only to ~1e-6; clean them.
   OrthonormalizeRows(basis, rng);
   basis_ = basis.cast<float>();

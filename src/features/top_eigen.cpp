@@ -1,10 +1,14 @@
 #include "features/top_eigen.h"
 
 #include <Eigen/Dense>
+#include <omp.h>
+
 #include <algorithm>
 
 #include "nn/random.h"
+#include "nn/single_thread.h"
 #include "util/error.h"
+#include "util/parallel.h"
 
 namespace grasptune {
 namespace {
@@ -14,6 +18,20 @@ Eigen::MatrixXd Orthonormalize(const Eigen::MatrixXd& a) {
   return qr.householderQ() * Eigen::MatrixXd::Identity(a.rows(), a.cols());
 }
 
+// z = s q with s cut in fixed blocks of rows, one block per work item on one
+// thread: every entry of z has the same arithmetic whatever the thread count.
+void SymmetricTimes(const Eigen::MatrixXd& s, const Eigen::MatrixXd& q, Eigen::MatrixXd& z, int threads) {
+  constexpr Eigen::Index kRows = 128;
+  const Eigen::Index m = s.rows();
+  z.resize(m, q.cols());
+  ParallelFor((m + kRows - 1) / kRows, threads, [&](long b) {
+    SingleThreadedEigen single_threaded;
+    const Eigen::Index r0 = b * kRows, rows = std::min(kRows, m - r0);
+    // s is symmetric: its rows are its columns, which are contiguous.
+    z.middleRows(r0, rows).noalias() = s.middleCols(r0, rows).transpose() * q;
+  });
+}
+
 }  // namespace
 
 TopEigen TopEigenpairs(const Eigen::MatrixXd& s, int count, std::mt19937_64& rng,
@@ -21,6 +39,8 @@ TopEigen TopEigenpairs(const Eigen::MatrixXd& s, int count, std::mt19937_64& rng
   const int m = int(s.rows());
   GT_CHECK(s.cols() == m && count >= 1 && count <= m);
   TopEigen out;
+  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  SingleThreadedEigen single_threaded;  // only SymmetricTimes shares work, in fixed blocks
   if (m <= options.full_decomposition_limit) {
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(s);
     if (es.info() != Eigen::Success) Fail("eigen-decomposition did not converge ({}x{} matrix)", m, m);
@@ -34,11 +54,12 @@ TopEigen TopEigenpairs(const Eigen::MatrixXd& s, int count, std::mt19937_64& rng
   const int b = std::min(m, count + options.oversampling);
   Eigen::MatrixXd q(m, b);
   for (Eigen::Index i = 0; i < q.size(); ++i) q.data()[i] = Normal(rng);
-  q = Orthonormalize(s * q);
   Eigen::MatrixXd z(m, b);
+  SymmetricTimes(s, q, z, threads);
+  q = Orthonormalize(z);
   out.converged = false;
   for (int it = 1; it <= options.max_iterations; ++it) {
-    z.noalias() = s * q;
+    SymmetricTimes(s, q, z, threads);
     Eigen::MatrixXd small = q.transpose() * z;
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (small + small.transpose()));
     Eigen::MatrixXd v = es.eigenvectors().rightCols(count).rowwise().reverse();

@@ -25,6 +25,10 @@ struct TopEigenOptions {
   int oversampling = 10;
   int max_iterations = 300;
   double tolerance = 1e-9;  // residual ||S v - l v|| relative to the largest l
+  // Threads for the products with S (0: omp_get_max_threads()). S is cut in
+  // fixed row blocks, each multiplied by one thread, so the result does not
+  // depend on this.
+  int threads = 0;
 };
 
 TopEigen TopEigenpairs(const Eigen::MatrixXd& s, int count, std::mt19937_64& rng,
