@@ -82,37 +82,49 @@ Eigen::MatrixXd CentredGram(const Eigen::Ref<const RowMatrixXf>& x, const Eigen:
   const Blocks cut(m, kTile), depth_cut(depth, kDepth);
   const auto tiles = LowerTiles(cut);
   Eigen::MatrixXd out(m, m);
+  // Each thread's panels and product, made once: fresh memory is slow here.
+  struct Scratch {
+    RowMatrixXf a, b;  // m-block x depth-chunk panels of B
+    Eigen::MatrixXf product;
+  };
+  std::vector<Scratch> scratch(size_t(std::max(threads, 1)));
   ParallelFor(long(tiles.size()), threads, [&](long t) {
     SingleThreadedEigen single_threaded;
     const auto [bi, bj] = tiles[size_t(t)];
     const Eigen::Index i0 = cut.begin(bi), ti = cut.length(bi);
     const Eigen::Index j0 = cut.begin(bj), tj = cut.length(bj);
-    // Panels are m-block x depth-chunk, row-major (the chunk of B's rows).
-    RowMatrixXf a(ti, depth_cut.step), b(bi == bj ? 0 : tj, depth_cut.step);
+    Scratch& own = scratch[size_t(omp_get_thread_num())];
+    RowMatrixXf& a = own.a;
+    RowMatrixXf& b = own.b;
+    Eigen::MatrixXf& product = own.product;
+    a.resize(cut.step, depth_cut.step);  // no-ops after a thread's first tile
+    b.resize(cut.step, depth_cut.step);
+    product.resize(cut.step, cut.step);
     auto panel = [&](RowMatrixXf& dst, Eigen::Index r0, Eigen::Index rows, Eigen::Index d0, Eigen::Index k) {
       if (gram)  // images r0.., pixels d0..
-        dst.leftCols(k) = x.block(r0, d0, rows, k).rowwise() - mean.segment(d0, k).transpose();
+        dst.topLeftCorner(rows, k) = x.block(r0, d0, rows, k).rowwise() - mean.segment(d0, k).transpose();
       else  // pixels r0.., images d0..
-        dst.leftCols(k) = (x.block(d0, r0, k, rows).rowwise() - mean.segment(r0, rows).transpose()).transpose();
+        dst.topLeftCorner(rows, k) =
+            (x.block(d0, r0, k, rows).rowwise() - mean.segment(r0, rows).transpose()).transpose();
     };
-    Eigen::MatrixXf product(ti, tj);
     auto dst = out.block(i0, j0, ti, tj);
     for (Eigen::Index chunk = 0; chunk < depth_cut.count; ++chunk) {
       const Eigen::Index d0 = depth_cut.begin(chunk), k = depth_cut.length(chunk);
       panel(a, i0, ti, d0, k);
+      auto p_ij = product.topLeftCorner(ti, tj);
       if (bi == bj) {
-        product.setZero();
-        product.selfadjointView<Eigen::Lower>().rankUpdate(a.leftCols(k));
+        p_ij.setZero();
+        p_ij.selfadjointView<Eigen::Lower>().rankUpdate(a.topLeftCorner(ti, k));
       } else {
         panel(b, j0, tj, d0, k);
-        product.noalias() = a.leftCols(k) * b.leftCols(k).transpose();
+        p_ij.noalias() = a.topLeftCorner(ti, k) * b.topLeftCorner(tj, k).transpose();
       }
       for (Eigen::Index c = 0; c < tj; ++c) {
         const Eigen::Index from = bi == bj ? c : 0;  // diagonal tiles: lower part only
         if (chunk == 0)
-          dst.col(c).tail(ti - from) = product.col(c).tail(ti - from).cast<double>();
+          dst.col(c).tail(ti - from) = p_ij.col(c).tail(ti - from).cast<double>();
         else
-          dst.col(c).tail(ti - from) += product.col(c).tail(ti - from).cast<double>();
+          dst.col(c).tail(ti - from) += p_ij.col(c).tail(ti - from).cast<double>();
       }
     }
     // Mirror into the upper triangle.
@@ -135,11 +147,19 @@ RowMatrixXd GramBasis(const Eigen::Ref<const RowMatrixXf>& x, const Eigen::Vecto
   const Blocks cut(p, kPixels);
   const Eigen::MatrixXf u = vectors.transpose().cast<float>();  // D x N
   RowMatrixXd basis(u.rows(), p);
+  struct Scratch {
+    Eigen::MatrixXf centred, part;
+  };
+  std::vector<Scratch> scratch(size_t(std::max(threads, 1)));
   ParallelFor(long(cut.count), threads, [&](long b) {
     SingleThreadedEigen single_threaded;
     const Eigen::Index c0 = cut.begin(b), cols = cut.length(b);
-    const Eigen::MatrixXf centred = x.middleCols(c0, cols).rowwise() - mean.segment(c0, cols).transpose();
-    Eigen::MatrixXf part(u.rows(), cols);
+    Scratch& own = scratch[size_t(omp_get_thread_num())];
+    own.centred.resize(x.rows(), cut.step);  // no-ops after a thread's first chunk
+    own.part.resize(u.rows(), cut.step);
+    auto centred = own.centred.leftCols(cols);
+    auto part = own.part.leftCols(cols);
+    centred = x.middleCols(c0, cols).rowwise() - mean.segment(c0, cols).transpose();
     part.noalias() = u * centred;
     basis.middleCols(c0, cols) = part.cast<double>();
   });

@@ -5,11 +5,16 @@
 // 1,000 rows of that matrix the top D eigenpairs come from randomized block
 // subspace iteration refined to a residual of 1e-9 (features/top_eigen.h).
 //
-// Memory of Fit: the centred N x P float copy of the images plus one
-// m x m double matrix, m = min(N, P) (8 m^2 bytes; 1.4 GB at 135 x 98
-// pixels with more frames than pixels). The float products are formed in
-// column blocks of 256 and converted into the double matrix as they are made,
-// so no m x m float matrix exists beside it.
+// Memory of Fit: one m x m double matrix, m = min(N, P) (8 m^2 bytes; 1.4 GB
+// at 135 x 98 pixels with more frames than pixels), plus about 2 MB per
+// thread: no centred copy of the images is made. Each 256 x 256 tile of the
+// matrix is one work item that centres its own panels of the images, 512
+// pixels (or images) at a time, and adds their float product in double.
+//
+// Threads: Fit shares its work among omp_get_max_threads() threads in fixed
+// blocks (tiles, column blocks, row blocks), each computed by one thread
+// with single-threaded Eigen and combined in a fixed order, so the mean,
+// basis and ratios are the same bytes whatever the thread count.
 //
 // Fit throws Error on empty or non-finite images, on D > min(N, P), and when
 // the subspace iteration does not reach its tolerance within

@@ -22,7 +22,10 @@ struct TopEigen {
 
 struct TopEigenOptions {
   int full_decomposition_limit = 1000;  // m up to this: exact dense solver
-  int oversampling = 10;
+  // Extra block columns beyond count. A block twice the count (for PCA's
+  // 30) needs fewer iterations where the spectrum decays: 6 instead of 17
+  // for BM_PcaFit's images, at 1.5 times the work per iteration.
+  int oversampling = 30;
   int max_iterations = 300;
   double tolerance = 1e-9;  // residual ||S v - l v|| relative to the largest l
   // Threads for the products with S (0: omp_get_max_threads()). S is cut in
