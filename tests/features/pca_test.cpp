@@ -5,6 +5,8 @@
 #include <omp.h>
 
 #include <Eigen/Dense>
+#include <memory>
+#include <vector>
 
 #include "features/top_eigen.h"
 #include "synthetic_images.h"
@@ -177,6 +179,48 @@ TEST(Pca, SameBytesWhateverTheThreadCount) {
   EXPECT_EQ(one.basis(), two.basis());
   EXPECT_EQ(one.mean(), two.mean());
   EXPECT_EQ(f1, f2);
+}
+
+// Fits with 1, 2 and 3 threads and expects the same bytes. The sizes cut the
+// matrix into several 256-row tiles, its depth into several 512-long chunks,
+// the basis into several 256-pixel column blocks and S into several 128-row
+// blocks, and the subspace iteration is forced, so each of those loops is
+// really shared among the threads.
+void ExpectSameBytesForThreadCounts(int n, int p, Pca::Form form) {
+  RowMatrixXf x = testing::LowRankImages(n, p, 12, 0.05, 21);
+  TopEigenOptions o;
+  o.full_decomposition_limit = 50;
+  const int saved = omp_get_max_threads();
+  std::vector<std::unique_ptr<Pca>> fits;
+  for (int threads : {1, 2, 3}) {
+    auto pca = std::make_unique<Pca>(10);
+    pca->set_form(form);
+    pca->set_eigen_options(o);
+    std::mt19937_64 rng(1);
+    omp_set_num_threads(threads);
+    pca->Fit(x, rng);
+    fits.push_back(std::move(pca));
+  }
+  omp_set_num_threads(saved);
+  // The fit itself is right, not merely repeatable.
+  Eigen::VectorXd evr;
+  const Eigen::MatrixXd ref = ReferenceBasis(x, 10, &evr);
+  for (int k = 0; k < 10; ++k)
+    EXPECT_GT(std::abs(fits[0]->basis().row(k).cast<double>().dot(ref.row(k))), 1 - 1e-4) << "component " << k;
+  EXPECT_LT((fits[0]->explained_variance_ratio() - evr).lpNorm<Eigen::Infinity>(), 1e-5);
+  for (size_t t = 1; t < fits.size(); ++t) {
+    EXPECT_EQ(fits[t]->mean(), fits[0]->mean()) << t + 1 << " threads";
+    EXPECT_EQ(fits[t]->basis(), fits[0]->basis()) << t + 1 << " threads";
+    EXPECT_EQ(fits[t]->explained_variance_ratio(), fits[0]->explained_variance_ratio()) << t + 1 << " threads";
+  }
+}
+
+TEST(Pca, GramFitIsTheSameBytesWithOneTwoAndThreeThreads) {
+  ExpectSameBytesForThreadCounts(600, 1100, Pca::Form::kGram);
+}
+
+TEST(Pca, CovarianceFitIsTheSameBytesWithOneTwoAndThreeThreads) {
+  ExpectSameBytesForThreadCounts(1100, 600, Pca::Form::kCovariance);
 }
 
 TEST(Pca, SaveLoadRoundTrip) {
