@@ -45,7 +45,9 @@ BENCHMARK(BM_MlpEpoch)->Unit(benchmark::kMicrosecond);
 // 30 components of 2,000 images of 135 x 98 pixels. The images are random
 // mixtures of 60 smooth random patterns plus pixel noise, so the spectrum
 // decays as for real renderings (white noise would have no principal
-// subspace to find).
+// subspace to find). Peer: bench/sklearn_pca_bench.py (scikit-learn's
+// randomized PCA of images built the same way). Uses omp_get_max_threads();
+// the fit's bytes do not depend on it.
 void BM_PcaFit(benchmark::State& state) {
   constexpr int kW = 135, kH = 98, kN = 2000, kPatterns = 60;
   std::mt19937_64 rng(3);
