@@ -7,6 +7,11 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Every object can go into a shared library or the Python module.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# A library records only what it uses (GCC on Debian links so by default,
+# clang does not: libz came in through PNG::PNG's interface).
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  add_link_options("LINKER:--as-needed")
+endif()
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -31,6 +36,16 @@ endif()
 if(GRASPTUNE_SANITIZE)
   add_compile_options(-fsanitize=${GRASPTUNE_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all -g)
   add_link_options(-fsanitize=${GRASPTUNE_SANITIZE})
+  # Programs not built here (python3, the installed-consumer example) load
+  # our sanitized shared libraries: the example links with the same flags,
+  # python3 gets ASan's shared runtime preloaded (its own leaks at exit are
+  # not ours: leak checking is off there).
+  set(GT_SANITIZE_CONSUMER_FLAGS "-fsanitize=${GRASPTUNE_SANITIZE}")
+  if(GRASPTUNE_SANITIZE MATCHES "address")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
+                    OUTPUT_VARIABLE GT_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(GT_SANITIZE_PYTHON_ENV "LD_PRELOAD=${GT_ASAN_RUNTIME};ASAN_OPTIONS=detect_leaks=0")
+  endif()
 endif()
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -245,7 +260,8 @@ if(GRASPTUNE_TESTS)
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install/consumer.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
                    ${CMAKE_BINARY_DIR}/test-install ${CMAKE_CXX_COMPILER}
                    $<IF:$<BOOL:${GRASPTUNE_PYTHON}>,${GRASPTUNE_PYTHON_EXECUTABLE},none> "${GRASPTUNE_PYTHON_INSTALL_DIR}")
-  set_tests_properties(installed_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+  set_tests_properties(installed_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
+    ENVIRONMENT "GT_CONSUMER_LINK_FLAGS=${GT_SANITIZE_CONSUMER_FLAGS};GT_PYTHON_PRELOAD=${GT_ASAN_RUNTIME}")
 endif()
 
 # SIGINT and SIGTERM during generate and reproduce leave no partial output; a

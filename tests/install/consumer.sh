@@ -4,6 +4,7 @@
 # and agree, the inference-only one needs no HDF5, glTF or renderer, and the
 # installed CLI and Python module read the model the example wrote.
 # Usage: consumer.sh BUILD_DIR SOURCE_DIR WORK_DIR CXX PYTHON|none PYTHON_INSTALL_DIR
+# (a sanitizer build sets GT_CONSUMER_LINK_FLAGS and GT_PYTHON_PRELOAD).
 set -euo pipefail
 build=$1 src=$2 work=$3 cxx=$4 python=$5 python_dir=${6:-lib/python3/dist-packages}
 rm -rf "$work"
@@ -20,7 +21,8 @@ if grep -rq "wt-\|/src/" "$prefix/include/grasptune"; then echo "public headers 
 # No GRASPTUNE_HAND: the library finds the installed mesh itself.
 unset GRASPTUNE_HAND
 cmake -S "$src/examples/cpp" -B "$work/build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER="$cxx" \
-      -DCMAKE_BUILD_TYPE=Release > "$work/configure.log" || { cat "$work/configure.log"; exit 1; }
+      -DCMAKE_BUILD_TYPE=Release ${GT_CONSUMER_LINK_FLAGS:+-DCMAKE_EXE_LINKER_FLAGS="$GT_CONSUMER_LINK_FLAGS"} \
+      > "$work/configure.log" || { cat "$work/configure.log"; exit 1; }
 cmake --build "$work/build" -j 2 > "$work/build.log" || { cat "$work/build.log"; exit 1; }
 
 "$work/build/train_and_estimate" "$work/out" | tee "$work/full.txt"
@@ -51,7 +53,8 @@ fi
 # The installed CLI and Python module read the example's model.
 "$prefix/bin/grasptune" info "$work/out/model.gtm" | grep -q "2 modules"
 if [ "$python" != none ]; then
-  PYTHONPATH="$prefix/$python_dir" "$python" -c "
+  # (GT_PYTHON_PRELOAD: a sanitizer build's runtime, which python3 lacks.)
+  LD_PRELOAD="${GT_PYTHON_PRELOAD:-}" ASAN_OPTIONS=detect_leaks=0 PYTHONPATH="$prefix/$python_dir" "$python" -c "
 import grasptune as gt, numpy as np
 m = gt.load_model('$work/out/model.gtm')
 w, h = m.image_size

@@ -13,7 +13,10 @@ def cli():
         pytest.fail("GRASPTUNE_CLI must name the grasptune executable (CTest sets it)")
 
     def run(*args, check=True):
-        done = subprocess.run([path, *map(str, args)], capture_output=True, text=True)
+        # The CLI carries its own sanitizer runtime in a sanitizer build; the
+        # one preloaded into python3 (LD_PRELOAD, set by CTest) must not reach it.
+        env = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
+        done = subprocess.run([path, *map(str, args)], capture_output=True, text=True, env=env)
         if check and done.returncode != 0:
             raise AssertionError(f"grasptune {' '.join(map(str, args))} failed:\n{done.stderr}")
         return done
