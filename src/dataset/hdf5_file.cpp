@@ -7,7 +7,6 @@
 #include <zlib.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstring>
 #include <mutex>
 #include "util/error.h"
@@ -181,35 +180,6 @@ std::vector<hsize_t> Dims(hid_t file, const std::string& name, const std::string
   return dims;
 }
 
-namespace {
-// libhdf5 keeps a few hundred bytes of bookkeeping per chunk while it reads
-// a dataset, so a crafted file of tiny chunks (or a huge shape in them)
-// makes H5Dread allocate gigabytes; refuse more chunks than any sane
-// writer uses (grasptune and h5py's automatic chunking use far fewer).
-constexpr double kMaxChunks = 1 << 20;
-
-void CheckChunkCount(hid_t ds, const std::string& name, const std::string& path) {
-  Handle dcpl(H5Dget_create_plist(ds), H5Pclose);
-  if (!dcpl.valid() || H5Pget_layout(dcpl.get()) != H5D_CHUNKED) return;
-  Handle space = Check(H5Dget_space(ds), H5Sclose, "read the shape of '" + name + "'", path);
-  const int rank = H5Sget_simple_extent_ndims(space.get());
-  if (rank <= 0 || rank > 32) return;
-  std::vector<hsize_t> dims(static_cast<size_t>(rank)), chunk(static_cast<size_t>(rank));
-  H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
-  if (H5Pget_chunk(dcpl.get(), rank, chunk.data()) != rank)
-    Fail("data set file '{}': cannot read the chunk shape of dataset '{}' (damaged file?)", path, name);
-  double chunks = 1;
-  for (int i = 0; i < rank; ++i) {
-    if (chunk[size_t(i)] == 0) Fail("data set file '{}': dataset '{}' has a chunk of size 0 (damaged file)", path, name);
-    chunks *= std::ceil(double(dims[size_t(i)]) / double(chunk[size_t(i)]));
-  }
-  if (chunks > kMaxChunks)
-    Fail("data set file '{}': dataset '{}' is stored in {:.0f} chunks, more than {:.0f}: damaged, or rewrite it "
-         "with larger chunks",
-         path, name, chunks, kMaxChunks);
-}
-}  // namespace
-
 void ReadArray(hid_t file, const std::string& name, hid_t mem_type, void* out,
                const std::string& path) {
   Handle ds = Check(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose,
@@ -219,7 +189,6 @@ void ReadArray(hid_t file, const std::string& name, hid_t mem_type, void* out,
   if (cls != want)
     Fail("data set file '{}': dataset '{}' has the wrong element type (expected {})", path, name,
          want == H5T_FLOAT ? "float" : "integer");
-  CheckChunkCount(ds.get(), name, path);
   ReadElements(ds.get(), mem_type, out, name, path);
 }
 

@@ -8,6 +8,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "dataset/hdf5_file.h"
@@ -18,6 +19,10 @@ namespace {
 
 // The largest chunk read (HDF5 itself allows 4 GiB): more is a damaged file.
 constexpr size_t kMaxChunkBytes = size_t(256) << 20;
+// libhdf5 keeps a few hundred bytes of bookkeeping per chunk of a dataset it
+// indexes, so a crafted file of millions of tiny chunks costs gigabytes; no
+// sane writer uses more (grasptune and h5py's automatic chunking use far fewer).
+constexpr double kMaxChunks = 1 << 20;
 
 // The element types a data set may store: plain little- or big-endian
 // integers and IEEE floats. Anything else (crafted bit layouts included) is
@@ -155,6 +160,12 @@ void ReadChunked(hid_t ds, hid_t dcpl, const std::vector<hsize_t>& dims, size_t 
       Fail("data set file '{}': dataset '{}' has chunks of more than {} MiB or of size 0 (damaged file?)", path, name,
            kMaxChunkBytes >> 20);
   }
+  double chunks = 1;
+  for (size_t i = 0; i < dims.size(); ++i) chunks *= std::ceil(double(dims[i]) / double(chunk[i]));
+  if (chunks > kMaxChunks)
+    Fail("data set file '{}': dataset '{}' is stored in {:.0f} chunks, more than {:.0f}: damaged, or rewrite it "
+         "with larger chunks",
+         path, name, chunks, kMaxChunks);
   const Filters filters = ReadFilters(dcpl, name, path);
   std::vector<hsize_t> index(dims.size(), 0), origin(dims.size());
   for (bool more = true; more;) {
