@@ -42,12 +42,12 @@ ProtocolOptions SmallProtocol(int threads = 0) {
   return p;
 }
 
-struct Fixture {
+struct ProtocolFixture {
   Dataset data = GenerateDataset(SmallSet());
   std::vector<ExperimentSpec> specs = ExperimentsForViews({0, 20}, {"PG", "WH"});
   // runs[experiment][repeat] = every method's run
   std::vector<std::vector<std::vector<MethodRun>>> runs;
-  Fixture() {
+  ProtocolFixture() {
     const ProtocolOptions p = SmallProtocol();
     for (const auto& spec : specs) {
       runs.emplace_back();
@@ -56,8 +56,8 @@ struct Fixture {
   }
 };
 
-const Fixture& Shared() {
-  static const Fixture f;
+const ProtocolFixture& SharedProtocolRuns() {
+  static const ProtocolFixture f;
   return f;
 }
 
@@ -75,7 +75,7 @@ TEST(Protocol, ExperimentsForViewsFollowThePaper) {
 }
 
 TEST(Protocol, TestFramesComeOnlyFromTestActionsAndEachIsPredictedOncePerMethod) {
-  const Fixture& f = Shared();
+  const ProtocolFixture& f = SharedProtocolRuns();
   ASSERT_EQ(f.specs.size(), 3u);
   for (size_t e = 0; e < f.specs.size(); ++e) {
     const ExperimentSpec& spec = f.specs[e];
@@ -111,7 +111,7 @@ TEST(Protocol, TestFramesComeOnlyFromTestActionsAndEachIsPredictedOncePerMethod)
 }
 
 TEST(Protocol, EselIsNullOnlyWhereTheOwnModuleDoesNotExist) {
-  const Fixture& f = Shared();
+  const ProtocolFixture& f = SharedProtocolRuns();
   for (size_t e = 0; e < f.specs.size(); ++e)
     for (const auto& repeat : f.runs[e])
       for (const MethodRun& run : repeat) {
@@ -133,7 +133,7 @@ TEST(Protocol, EselIsNullOnlyWhereTheOwnModuleDoesNotExist) {
 }
 
 TEST(Protocol, RepeatsUseDifferentSplitsAndSeeds) {
-  const Fixture& f = Shared();
+  const ProtocolFixture& f = SharedProtocolRuns();
   for (size_t e = 0; e < f.specs.size(); ++e) {
     const auto& a = f.runs[e][0].front();
     const auto& b = f.runs[e][1].front();
@@ -144,7 +144,7 @@ TEST(Protocol, RepeatsUseDifferentSplitsAndSeeds) {
 }
 
 TEST(Protocol, SummaryIsMeanAndSampleSdOverRepeats) {
-  const Fixture& f = Shared();
+  const ProtocolFixture& f = SharedProtocolRuns();
   const auto& repeats = f.runs[0];
   std::vector<const MethodRun*> runs{&repeats[0][0], &repeats[1][0]};
   const std::vector<SummaryRow> s = Summarize(runs);
@@ -156,7 +156,7 @@ TEST(Protocol, SummaryIsMeanAndSampleSdOverRepeats) {
 }
 
 TEST(Protocol, SameSeedGivesTheSameEstimatesWhateverTheThreadCount) {
-  const Fixture& f = Shared();
+  const ProtocolFixture& f = SharedProtocolRuns();
   const std::vector<MethodRun> one = RunRepeat(f.data, "small set", f.specs[0], SmallProtocol(1), 1);
   const std::vector<MethodRun>& many = f.runs[0][1];
   ASSERT_EQ(one.size(), many.size());

@@ -18,12 +18,12 @@ namespace grasptune {
 namespace {
 namespace fs = std::filesystem;
 
-struct Fixture {
+struct CacheFixture {
   Dataset data;
   ExperimentSpec spec;
   ProtocolOptions options;
   std::vector<MethodRun> runs;  // every method, repeat 1
-  Fixture() {
+  CacheFixture() {
     GenerateOptions o;
     o.classes = {"PG", "WH"};
     o.azimuths_deg = {0, 20};
@@ -44,19 +44,19 @@ struct Fixture {
   }
 };
 
-const Fixture& Shared() {
-  static const Fixture f;
+const CacheFixture& SharedCacheRuns() {
+  static const CacheFixture f;
   return f;
 }
 
 const MethodRun& RunOf(const std::string& method, const std::string& preset = "best") {
-  for (const MethodRun& r : Shared().runs)
+  for (const MethodRun& r : SharedCacheRuns().runs)
     if (r.method == MethodSpec{method, preset}) return r;
   throw std::runtime_error("no run of " + method);
 }
 
 TEST(RunCache, ARunReadBackIsTheRunWritten) {
-  for (const MethodRun& run : Shared().runs) {
+  for (const MethodRun& run : SharedCacheRuns().runs) {
     SCOPED_TRACE(run.method.Label());
     const std::string bytes = SerializeRun(run);
     const MethodRun back = DeserializeRun(bytes, "test");
@@ -123,8 +123,8 @@ TEST(RunCache, DamagedBytesAreAnErrorAndAnUnusableFileIsSkipped) {
 }
 
 TEST(RunCache, TheKeyChangesWithWhatDeterminesTheRunOnly) {
-  const ProtocolOptions o = Shared().options;
-  const RunKey k{"paper", R"({"seed":1})", Shared().spec, MethodSpec{"action-tuned", "best"}, 1, "code 1"};
+  const ProtocolOptions o = SharedCacheRuns().options;
+  const RunKey k{"paper", R"({"seed":1})", SharedCacheRuns().spec, MethodSpec{"action-tuned", "best"}, 1, "code 1"};
   const uint64_t base = RunKeyHash(k, o);
   auto differs = [&](RunKey key, ProtocolOptions options) { return RunKeyHash(key, options) != base; };
   RunKey c = k;
@@ -176,7 +176,7 @@ TEST(RunCache, TheKeyChangesWithWhatDeterminesTheRunOnly) {
 TEST(RunCache, AMethodAloneGivesTheSameRunAsBesideTheOthers) {
   // Reusing part of a repeat runs only the missing methods: each must come
   // out as it does in the full repeat.
-  const Fixture& f = Shared();
+  const CacheFixture& f = SharedCacheRuns();
   for (const MethodSpec& m : {MethodSpec{"soft", "best"}, MethodSpec{"action-tuned", "paper"}, MethodSpec{"knn", "best"}}) {
     SCOPED_TRACE(m.Label());
     ProtocolOptions alone = f.options;

@@ -19,7 +19,7 @@ namespace {
 Eigen::MatrixXd ReferenceBasis(const RowMatrixXf& x, int d, Eigen::VectorXd* evr) {
   Eigen::MatrixXd xd = x.cast<double>();
   xd.rowwise() -= xd.colwise().mean();
-  Eigen::BDCSVD<Eigen::MatrixXd> svd(xd, Eigen::ComputeThinV);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(xd, Eigen::ComputeThinV);
   Eigen::VectorXd s2 = svd.singularValues().array().square();
   *evr = s2.head(d) / s2.sum();
   return svd.matrixV().leftCols(d).transpose();

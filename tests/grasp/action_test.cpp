@@ -7,20 +7,16 @@
 #include <iostream>
 
 #include "util/error.h"
+#include "../hand/hand_test_util.h"
 
 namespace grasptune {
 namespace {
-
-const HandModel& Hand() {
-  static const HandModel hand = HandModel::LoadDefault();
-  return hand;
-}
 
 GraspAction Make(const std::string& cls, uint64_t seed, double noise = 1.0) {
   std::mt19937_64 rng(seed);
   ActionOptions o;
   o.sensor_noise_deg = noise;
-  return GenerateAction(Hand(), FindGraspClass(cls), o, rng);
+  return GenerateAction(TestHand(), FindGraspClass(cls), o, rng);
 }
 
 constexpr int kSeeds = 30;
@@ -37,7 +33,7 @@ TEST(Action, EveryClassTouchesWithoutPenetrating) {
   for (const GraspClass& g : GraspClasses()) {
     for (int s = 0; s < kSeeds; ++s) {
       const GraspAction a = Make(g.name, 100 + s);
-      const ContactReport r = MeasureContact(Hand(), a.final_posture, a.object);
+      const ContactReport r = MeasureContact(TestHand(), a.final_posture, a.object);
       EXPECT_LE(r.max_penetration_mm, 1.0) << g.name << " seed " << s;
       for (Digit d : g.contact_digits) EXPECT_LE(r.gap_mm[int(d)], 2.0) << g.name << " seed " << s << " digit " << int(d);
       // The object size is drawn from the class range.
@@ -51,10 +47,10 @@ TEST(Action, ContactIsSkinNotTipJoints) {
   // The tip joints sit inside the fingertips: at a PG contact the index tip
   // joint must be clearly away from the surface while its skin touches.
   const GraspAction a = Make("PG", 5);
-  const auto g = Hand().JointTransforms(a.final_posture);
-  const double joint_gap = a.object.SignedDistance(g[Hand().JointIndex("index-finger-tip")].translation().cast<double>());
+  const auto g = TestHand().JointTransforms(a.final_posture);
+  const double joint_gap = a.object.SignedDistance(g[TestHand().JointIndex("index-finger-tip")].translation().cast<double>());
   EXPECT_GT(joint_gap, 0.003);
-  EXPECT_LE(MeasureContact(Hand(), a.final_posture, a.object).gap_mm[int(Digit::kIndex)], 2.0);
+  EXPECT_LE(MeasureContact(TestHand(), a.final_posture, a.object).gap_mm[int(Digit::kIndex)], 2.0);
 }
 
 TEST(Action, ApertureOpensThenClosesAtTwoThirdsOfTheMovement) {
@@ -66,10 +62,10 @@ TEST(Action, ApertureOpensThenClosesAtTwoThirdsOfTheMovement) {
       const GraspAction clean = Make(g.name, 300 + s, 0.0);
       EXPECT_GE(clean.peak_aperture_fraction, 0.6) << g.name << " seed " << s;
       EXPECT_LE(clean.peak_aperture_fraction, 0.75) << g.name << " seed " << s;
-      const double first = GripApertureMm(Hand(), clean.frames.front());
-      const double last = GripApertureMm(Hand(), clean.frames.back());
+      const double first = GripApertureMm(TestHand(), clean.frames.front());
+      const double last = GripApertureMm(TestHand(), clean.frames.back());
       const int k = int(std::lround(clean.peak_aperture_fraction * (clean.frames.size() - 1)));
-      const double peak = GripApertureMm(Hand(), clean.frames[k]);
+      const double peak = GripApertureMm(TestHand(), clean.frames[k]);
       EXPECT_GT(peak, first + 5) << g.name << " seed " << s << " peak at " << clean.peak_aperture_fraction;
       EXPECT_GT(peak, last + 5) << g.name << " seed " << s;
       // Recorded (1 degree noise): the argmax scatters, its mean does not.
@@ -127,7 +123,7 @@ TEST(Action, JacobiEigenvaluesKnownAnswer) {
 
 double PeakApertureMm(const GraspAction& a) {
   double m = 0;
-  for (const JointAngles& f : a.frames) m = std::max(m, GripApertureMm(Hand(), f));
+  for (const JointAngles& f : a.frames) m = std::max(m, GripApertureMm(TestHand(), f));
   return m;
 }
 
@@ -232,7 +228,7 @@ TEST(Action, InvalidOptionsAreRejected) {
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_NE(why.find("frames"), std::string::npos);
   std::mt19937_64 rng(1);
-  EXPECT_THROW(GenerateAction(Hand(), FindGraspClass("PG"), o, rng), Error);
+  EXPECT_THROW(GenerateAction(TestHand(), FindGraspClass("PG"), o, rng), Error);
   o = ActionOptions{};
   o.sensor_noise_deg = -1;
   EXPECT_FALSE(o.IsValid(&why));
@@ -244,15 +240,15 @@ TEST(Action, CloseOnObjectStopsAtTheSkin) {
   // every finger at the surface, not pass through it.
   const GraspClass& wh = FindGraspClass("WH");
   std::mt19937_64 rng(3);
-  const GraspObject ball = PlaceObject(Hand(), wh, wh.open, 0.065, rng);
-  const JointAngles closed = CloseOnObject(Hand(), wh, ball, wh.open);
-  const ContactReport r = MeasureContact(Hand(), closed, ball);
+  const GraspObject ball = PlaceObject(TestHand(), wh, wh.open, 0.065, rng);
+  const JointAngles closed = CloseOnObject(TestHand(), wh, ball, wh.open);
+  const ContactReport r = MeasureContact(TestHand(), closed, ball);
   EXPECT_LE(r.max_penetration_mm, 1.0);
   for (int d = 0; d < kNumDigits; ++d) EXPECT_LE(r.gap_mm[d], 2.0) << d;
   // Without an object in the way the fingers go all the way to the path end.
   GraspObject far = ball;
   far.center += Eigen::Vector3d(-1, 0, 0);
-  const JointAngles free_close = CloseOnObject(Hand(), wh, far, wh.open);
+  const JointAngles free_close = CloseOnObject(TestHand(), wh, far, wh.open);
   EXPECT_NEAR(free_close[kIndexMcp], wh.closed[kIndexMcp], 1e-9);
   EXPECT_GT(free_close[kIndexMcp], closed[kIndexMcp] + 10);
 }

@@ -10,6 +10,7 @@
 #include "grasp/action.h"
 #include "grasp/grasp_table_json.h"
 #include "util/error.h"
+#include "../hand/hand_test_util.h"
 
 namespace grasptune {
 namespace {
@@ -149,11 +150,6 @@ TEST(GraspTable, InstalledFileIsTheBuiltinTable) {
   }
 }
 
-const HandModel& Hand() {
-  static const HandModel hand = HandModel::LoadDefault();
-  return hand;
-}
-
 TEST(GraspTable, ExampleFileAddsATripodThatGeneratesActions) {
   const GraspTable t = LoadGraspTable(std::filesystem::path(GRASPTUNE_SOURCE_DIR) / "examples/grasp_tripod.json");
   const GraspClass* tp = t.Find("TP", GraspProtocol::kVaried);
@@ -170,7 +166,7 @@ TEST(GraspTable, ExampleFileAddsATripodThatGeneratesActions) {
   ActionOptions o;
   o.frames = 12;
   std::mt19937_64 rng(4);
-  const GraspAction act = GenerateAction(Hand(), *tp, o, rng);
+  const GraspAction act = GenerateAction(TestHand(), *tp, o, rng);
   ASSERT_EQ(act.frames.size(), 12u);
   EXPECT_TRUE(WithinLimits(act.final_posture));
   EXPECT_GE(act.object.radius * 2000, 20 - 1e-9);
@@ -199,7 +195,7 @@ TEST(GraspTable, UserClassReplacesTheBuiltinOfTheSameName) {
   o.frames = 8;
   for (uint64_t seed = 1; seed <= 3; ++seed) {
     std::mt19937_64 rng(seed);
-    const double size_mm = GenerateAction(Hand(), t.varied[0], o, rng).object.radius * 2000;
+    const double size_mm = GenerateAction(TestHand(), t.varied[0], o, rng).object.radius * 2000;
     EXPECT_GE(size_mm, 40 - 1e-9);
     EXPECT_LE(size_mm, 50 + 1e-9);
   }

@@ -10,14 +10,10 @@
 
 #include "grasp/action.h"
 #include "util/error.h"
+#include "../hand/hand_test_util.h"
 
 namespace grasptune {
 namespace {
-
-const HandModel& Hand() {
-  static const HandModel hand = HandModel::LoadDefault();
-  return hand;
-}
 
 ActionOptions PaperOptions(double noise = 0) {
   ActionOptions o;
@@ -26,24 +22,24 @@ ActionOptions PaperOptions(double noise = 0) {
   return o;
 }
 
-GraspAction Make(const std::string& cls, uint64_t seed, const ActionOptions& o = PaperOptions()) {
+GraspAction MakePaper(const std::string& cls, uint64_t seed, const ActionOptions& o = PaperOptions()) {
   std::mt19937_64 rng(seed);
-  return GenerateAction(Hand(), FindGraspClass(cls, o.protocol), o, rng);
+  return GenerateAction(TestHand(), FindGraspClass(cls, o.protocol), o, rng);
 }
 
 // Closest skin of `ids` to the object, millimetres.
 double GapMm(const JointAngles& a, const std::vector<int>& ids, const GraspObject& obj) {
   Eigen::Matrix3Xf p;
-  Hand().PoseVertices(a, ids, p);
+  TestHand().PoseVertices(a, ids, p);
   double m = std::numeric_limits<double>::infinity();
   for (Eigen::Index k = 0; k < p.cols(); ++k) m = std::min(m, obj.SignedDistance(p.col(k).cast<double>()));
   return 1000 * m;
 }
 
 std::vector<int> ProximalSegments(Digit d) {  // digit skin except its last segment
-  const std::vector<int>& tip = Hand().DigitTipVertices(d);
+  const std::vector<int>& tip = TestHand().DigitTipVertices(d);
   std::vector<int> ids;
-  for (int v : Hand().DigitVertices(d))
+  for (int v : TestHand().DigitVertices(d))
     if (std::find(tip.begin(), tip.end(), v) == tip.end()) ids.push_back(v);
   return ids;
 }
@@ -86,18 +82,18 @@ TEST(PaperProtocol, PenCupIsPinchedByThePadsWithThePalmClear) {
   int pads_ok = 0, palm_ok = 0;
   std::vector<double> palm;
   for (int s = 0; s < kN; ++s) {
-    const GraspAction a = Make("PG", 2000 + s);
-    const ContactReport r = MeasureContact(Hand(), a.final_posture, a.object);
+    const GraspAction a = MakePaper("PG", 2000 + s);
+    const ContactReport r = MeasureContact(TestHand(), a.final_posture, a.object);
     EXPECT_LE(r.max_penetration_mm, 1.0) << "seed " << s;
     EXPECT_NEAR(2000 * a.object.radius, 80, 1e-9);
     double worst = 0;
     for (Digit d : {Digit::kThumb, Digit::kIndex, Digit::kMiddle}) {
-      const double g = GapMm(a.final_posture, Hand().DigitTipVertices(d), a.object);
+      const double g = GapMm(a.final_posture, TestHand().DigitTipVertices(d), a.object);
       worst = std::max(worst, g);
       EXPECT_LE(g, 6.0) << "seed " << s << " digit " << int(d);
     }
     pads_ok += worst <= 2.0;
-    palm.push_back(PalmGapMm(Hand(), a.final_posture, a.object));
+    palm.push_back(PalmGapMm(TestHand(), a.final_posture, a.object));
     palm_ok += palm.back() > 10;
     EXPECT_GT(palm.back(), 5.0) << "seed " << s;
   }
@@ -116,11 +112,11 @@ TEST(PaperProtocol, TennisBallIsWrappedAgainstThePalm) {
   int wrapped = 0, wrapped_varied = 0, palm_ok = 0, opposed = 0;
   std::vector<double> opposition, opposition_varied;
   for (int s = 0; s < kN; ++s) {
-    const GraspAction a = Make("WH", 3000 + s);
-    const ContactReport r = MeasureContact(Hand(), a.final_posture, a.object);
+    const GraspAction a = MakePaper("WH", 3000 + s);
+    const ContactReport r = MeasureContact(TestHand(), a.final_posture, a.object);
     EXPECT_LE(r.max_penetration_mm, 1.0) << "seed " << s;
     for (int d = 0; d < kNumDigits; ++d) EXPECT_LE(r.gap_mm[d], 2.0) << "seed " << s << " digit " << d;
-    palm.push_back(PalmGapMm(Hand(), a.final_posture, a.object));
+    palm.push_back(PalmGapMm(TestHand(), a.final_posture, a.object));
     palm_ok += palm.back() <= 3.0;
     // Wrapped: the proximal and middle phalanges of index, middle and ring
     // lie on the ball too, not only the fingertips.
@@ -129,22 +125,22 @@ TEST(PaperProtocol, TennisBallIsWrappedAgainstThePalm) {
       all = all && GapMm(a.final_posture, ProximalSegments(d), a.object) <= 2.0;
     wrapped += all;
     {
-      const TriangleMesh m = Hand().Pose(a.final_posture);
-      auto pad = [&](Digit d) { return Eigen::Vector3d(m.positions.col(Hand().PadVertex(d)).cast<double>()); };
+      const TriangleMesh m = TestHand().Pose(a.final_posture);
+      auto pad = [&](Digit d) { return Eigen::Vector3d(m.positions.col(TestHand().PadVertex(d)).cast<double>()); };
       const Eigen::Vector3d t = (pad(Digit::kThumb) - a.object.center).normalized();
       const Eigen::Vector3d fg = (0.5 * (pad(Digit::kIndex) + pad(Digit::kMiddle)) - a.object.center).normalized();
       const double deg = std::acos(std::clamp(t.dot(fg), -1.0, 1.0)) * 180 / M_PI;
       opposition.push_back(deg);
       opposed += deg > 90;
     }
-    const GraspAction v = Make("WH", 3000 + s, ActionOptions{});
+    const GraspAction v = MakePaper("WH", 3000 + s, ActionOptions{});
     bool all_varied = true;
     for (Digit d : {Digit::kIndex, Digit::kMiddle, Digit::kRing})
       all_varied = all_varied && GapMm(v.final_posture, ProximalSegments(d), v.object) <= 2.0;
     wrapped_varied += all_varied;
     {
-      const TriangleMesh m = Hand().Pose(v.final_posture);
-      auto pad = [&](Digit d) { return Eigen::Vector3d(m.positions.col(Hand().PadVertex(d)).cast<double>()); };
+      const TriangleMesh m = TestHand().Pose(v.final_posture);
+      auto pad = [&](Digit d) { return Eigen::Vector3d(m.positions.col(TestHand().PadVertex(d)).cast<double>()); };
       const Eigen::Vector3d t = (pad(Digit::kThumb) - v.object.center).normalized();
       const Eigen::Vector3d fg = (0.5 * (pad(Digit::kIndex) + pad(Digit::kMiddle)) - v.object.center).normalized();
       opposition_varied.push_back(std::acos(std::clamp(t.dot(fg), -1.0, 1.0)) * 180 / M_PI);
@@ -176,13 +172,13 @@ TEST(PaperProtocol, ScatterMatchesTheConfiguredStandardDeviations) {
   constexpr int kN = 200;
   const TrialScatter sc;
   Eigen::Vector3d n, f, across;
-  HandAxes(Hand(), n, f, across);
+  HandAxes(TestHand(), n, f, across);
   for (const char* cls : {"PG", "WH"}) {
     const GraspClass& g = FindGraspClass(cls, GraspProtocol::kPaper);
-    const GraspObject nominal = NominalObject(Hand(), g);
+    const GraspObject nominal = NominalObject(TestHand(), g);
     std::vector<double> dn, df, da, aperture, timing, start[kNumAngles], final[kNumAngles];
     for (int s = 0; s < kN; ++s) {
-      const GraspAction a = Make(cls, 5000 + s);
+      const GraspAction a = MakePaper(cls, 5000 + s);
       const Eigen::Vector3d d = 1000 * (a.object.center - nominal.center);
       dn.push_back(d.dot(n));
       df.push_back(d.dot(f));
@@ -224,7 +220,7 @@ TEST(PaperProtocol, ScatterMatchesTheConfiguredStandardDeviations) {
 }
 
 TEST(PaperProtocol, SameSeedSameAction) {
-  const GraspAction a = Make("PG", 7), b = Make("PG", 7), c = Make("PG", 8);
+  const GraspAction a = MakePaper("PG", 7), b = MakePaper("PG", 7), c = MakePaper("PG", 8);
   EXPECT_EQ(a.final_posture, b.final_posture);
   EXPECT_EQ(a.object.center, b.object.center);
   for (size_t k = 0; k < a.frames.size(); ++k) EXPECT_EQ(a.frames[k], b.frames[k]);
@@ -233,7 +229,7 @@ TEST(PaperProtocol, SameSeedSameAction) {
 
 TEST(PaperProtocol, VariedClassesAreRefused) {
   std::mt19937_64 rng(1);
-  EXPECT_THROW(GenerateAction(Hand(), FindGraspClass("PG"), PaperOptions(), rng), Error);
+  EXPECT_THROW(GenerateAction(TestHand(), FindGraspClass("PG"), PaperOptions(), rng), Error);
   ActionOptions o = PaperOptions();
   o.scatter.placement_mm = -1;
   std::string why;

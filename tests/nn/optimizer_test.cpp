@@ -13,7 +13,7 @@ namespace {
 using testing::LeastSquares;
 using testing::Rosenbrock;
 
-OptimizerOptions Opts(int iterations) {
+OptimizerOptions NoStopOpts(int iterations) {
   OptimizerOptions o;
   o.max_iterations = iterations;
   o.patience = 0;
@@ -24,7 +24,7 @@ OptimizerOptions Opts(int iterations) {
 TEST(Optimizer, RpropSolvesLeastSquares) {
   LeastSquares f(40, 6, 1);
   Eigen::VectorXd w = Eigen::VectorXd::Zero(6);
-  TrainingSummary s = MakeOptimizer(OptimizerType::kRprop)->Optimize(f, w, nullptr, Opts(2000));
+  TrainingSummary s = MakeOptimizer(OptimizerType::kRprop)->Optimize(f, w, nullptr, NoStopOpts(2000));
   EXPECT_LT((w - f.Solution()).lpNorm<Eigen::Infinity>(), 1e-5) << s.BriefReport();
   EXPECT_LT(s.final_loss, s.initial_loss);
 }
@@ -32,7 +32,7 @@ TEST(Optimizer, RpropSolvesLeastSquares) {
 TEST(Optimizer, ScgSolvesLeastSquaresInFewSteps) {
   LeastSquares f(40, 6, 2);
   Eigen::VectorXd w = Eigen::VectorXd::Zero(6);
-  OptimizerOptions o = Opts(200);
+  OptimizerOptions o = NoStopOpts(200);
   o.gradient_tolerance = 1e-12;
   TrainingSummary s = MakeOptimizer(OptimizerType::kScg)->Optimize(f, w, nullptr, o);
   EXPECT_LT((w - f.Solution()).lpNorm<Eigen::Infinity>(), 1e-8) << s.BriefReport();
@@ -43,7 +43,7 @@ TEST(Optimizer, ScgFindsTheRosenbrockMinimum) {
   Rosenbrock f;
   Eigen::VectorXd w(2);
   w << -1.2, 1.0;
-  TrainingSummary s = MakeOptimizer(OptimizerType::kScg)->Optimize(f, w, nullptr, Opts(5000));
+  TrainingSummary s = MakeOptimizer(OptimizerType::kScg)->Optimize(f, w, nullptr, NoStopOpts(5000));
   EXPECT_NEAR(w[0], 1.0, 1e-4) << s.BriefReport();
   EXPECT_NEAR(w[1], 1.0, 1e-4);
 }
@@ -52,7 +52,7 @@ TEST(Optimizer, RpropFindsTheRosenbrockMinimum) {
   Rosenbrock f;
   Eigen::VectorXd w(2);
   w << -1.2, 1.0;
-  OptimizerOptions o = Opts(20000);
+  OptimizerOptions o = NoStopOpts(20000);
   o.rprop_delta_min = 0;
   MakeOptimizer(OptimizerType::kRprop)->Optimize(f, w, nullptr, o);
   EXPECT_NEAR(w[0], 1.0, 1e-3);
@@ -62,7 +62,7 @@ TEST(Optimizer, RpropFindsTheRosenbrockMinimum) {
 TEST(Optimizer, AdamApproachesLeastSquares) {
   LeastSquares f(40, 6, 3);
   Eigen::VectorXd w = Eigen::VectorXd::Zero(6);
-  OptimizerOptions o = Opts(3000);
+  OptimizerOptions o = NoStopOpts(3000);
   o.learning_rate = 0.01;
   MakeOptimizer(OptimizerType::kAdam)->Optimize(f, w, nullptr, o);
   EXPECT_LT((w - f.Solution()).lpNorm<Eigen::Infinity>(), 1e-3);
@@ -89,7 +89,7 @@ TEST(Optimizer, EarlyStoppingKeepsTheBestValidationPoint) {
   // then rises for good, long before the iteration cap.
   Bowl train(Eigen::VectorXd::Constant(4, 2.0)), val(Eigen::VectorXd::Constant(4, 1.0));
   Eigen::VectorXd w = Eigen::VectorXd::Zero(4);
-  OptimizerOptions o = Opts(500);
+  OptimizerOptions o = NoStopOpts(500);
   o.patience = 20;
   TrainingSummary s = MakeOptimizer(OptimizerType::kRprop)->Optimize(train, w, &val, o);
   ASSERT_EQ(s.termination, Termination::kEarlyStopping) << s.BriefReport();
@@ -108,7 +108,7 @@ TEST(Optimizer, EarlyStoppingKeepsTheBestValidationPoint) {
 TEST(Optimizer, CallbackCanStop) {
   LeastSquares f(20, 3, 6);
   Eigen::VectorXd w = Eigen::VectorXd::Zero(3);
-  OptimizerOptions o = Opts(100);
+  OptimizerOptions o = NoStopOpts(100);
   int calls = 0;
   o.callback = [&calls](const IterationRecord& r) { return ++calls < 5 && r.iteration < 100; };
   TrainingSummary s = MakeOptimizer(OptimizerType::kScg)->Optimize(f, w, nullptr, o);
@@ -140,7 +140,7 @@ TEST(Optimizer, NamesRoundTrip) {
 TEST(Optimizer, RunTimeGradientCheckPassesForACorrectGradient) {
   LeastSquares f(20, 3, 8);
   Eigen::VectorXd w = Eigen::VectorXd::Ones(3);
-  OptimizerOptions o = Opts(5);
+  OptimizerOptions o = NoStopOpts(5);
   o.check_gradient = true;
   EXPECT_NO_THROW(MakeOptimizer(OptimizerType::kRprop)->Optimize(f, w, nullptr, o));
 }

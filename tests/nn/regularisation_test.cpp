@@ -12,7 +12,7 @@
 namespace grasptune {
 namespace {
 
-Eigen::MatrixXd RandomMatrix(int r, int c, std::mt19937_64& rng) {
+Eigen::MatrixXd UniformMatrix(int r, int c, std::mt19937_64& rng) {
   Eigen::MatrixXd m(r, c);
   for (int i = 0; i < m.size(); ++i) m.data()[i] = Uniform(rng, -1.0, 1.0);
   return m;
@@ -30,7 +30,7 @@ TEST(Regularisation, WeightMaskSkipsBiases) {
 TEST(Regularisation, PenalizedMdnGradientMatchesFiniteDifferences) {
   std::mt19937_64 rng(3);
   Mdn mdn(4, 5, 3, 2);
-  Eigen::MatrixXd x = RandomMatrix(30, 4, rng), t = RandomMatrix(30, 2, rng);
+  Eigen::MatrixXd x = UniformMatrix(30, 4, rng), t = UniformMatrix(30, 2, rng);
   mdn.Init(t, rng);
   MdnLoss nll(mdn, x, t);
   PenalizedFunction f(nll, MlpWeightMask({4, 5, 3 * 4}), 0.7);
@@ -56,7 +56,7 @@ TEST(Regularisation, SharedScaleKeepsRelativeSizes) {
 TEST(Regularisation, EstimateErrorIsTheMostProbableKernelsErrorInRawUnits) {
   std::mt19937_64 rng(5);
   Mdn mdn(3, 4, 3, 2);
-  Eigen::MatrixXd x = RandomMatrix(25, 3, rng), t = RandomMatrix(25, 2, rng);
+  Eigen::MatrixXd x = UniformMatrix(25, 3, rng), t = UniformMatrix(25, 2, rng);
   t.col(1) *= 10;  // columns of different scale: standardised and raw errors rank differently
   TrainOptions o;
   o.optimizer = OptimizerType::kScg;
@@ -75,8 +75,8 @@ TEST(Regularisation, EarlyStoppingScoresTheEstimateAsGridSelectionDoes) {
   // selection compares across grid points.
   std::mt19937_64 rng(9);
   Mdn mdn(3, 5, 3, 2);
-  Eigen::MatrixXd x = RandomMatrix(40, 3, rng), t = RandomMatrix(40, 2, rng);
-  Eigen::MatrixXd xv = RandomMatrix(15, 3, rng), tv = RandomMatrix(15, 2, rng);
+  Eigen::MatrixXd x = UniformMatrix(40, 3, rng), t = UniformMatrix(40, 2, rng);
+  Eigen::MatrixXd xv = UniformMatrix(15, 3, rng), tv = UniformMatrix(15, 2, rng);
   t.col(0) *= 30;
   tv.col(0) *= 30;
   TrainOptions o;
@@ -91,7 +91,7 @@ TEST(Regularisation, EarlyStoppingScoresTheEstimateAsGridSelectionDoes) {
 TEST(Regularisation, TrainMdnAppliesTheSigmaFloorAndRejectsBadOptions) {
   std::mt19937_64 rng(7);
   Mdn mdn(2, 3, 2, 1);
-  Eigen::MatrixXd x = RandomMatrix(20, 2, rng), t = RandomMatrix(20, 1, rng);
+  Eigen::MatrixXd x = UniformMatrix(20, 2, rng), t = UniformMatrix(20, 1, rng);
   TrainOptions o;
   o.optimizer_options.max_iterations = 5;
   o.sigma_floor = 0.25;
@@ -109,11 +109,11 @@ TEST(Regularisation, TrainMdnAppliesTheSigmaFloorAndRejectsBadOptions) {
 TEST(Regularisation, FewSampleMdnGeneralisesWithTheseAids) {
   std::mt19937_64 rng(11);
   auto make = [&](int n, Eigen::MatrixXd* x, Eigen::MatrixXd* t) {
-    Eigen::MatrixXd z = RandomMatrix(n, 4, rng);
+    Eigen::MatrixXd z = UniformMatrix(n, 4, rng);
     *t = z;
     *x = Eigen::MatrixXd(n, 20);
-    for (int c = 0; c < 10; ++c) x->col(c) = z.col(c % 4) + 0.05 * RandomMatrix(n, 1, rng);
-    x->rightCols(10) = 0.02 * RandomMatrix(n, 10, rng);
+    for (int c = 0; c < 10; ++c) x->col(c) = z.col(c % 4) + 0.05 * UniformMatrix(n, 1, rng);
+    x->rightCols(10) = 0.02 * UniformMatrix(n, 10, rng);
   };
   Eigen::MatrixXd x, t, xv, tv, xt, tt;
   make(60, &x, &t);

@@ -12,15 +12,11 @@
 #include "hand/hand_model.h"
 #include "render/renderer.h"
 #include "util/error.h"
+#include "../hand/hand_test_util.h"
 
 namespace grasptune {
 namespace {
 namespace fs = std::filesystem;
-
-const HandModel& Hand() {
-  static const HandModel hand = HandModel::LoadDefault();
-  return hand;
-}
 
 // A fixed flexed posture: the whole-hand ball grasp of the hand-model notes.
 JointAngles Flexed() {
@@ -69,8 +65,8 @@ Diff Compare(const GrayImage& a, const GrayImage& b) {
 // Tolerant comparison: small changes in skinning, normals or float
 // contraction move edge pixels by a few levels, not the picture.
 void CheckGolden(const std::string& pose, const JointAngles& angles) {
-  Renderer r(Hand(), RenderOptions{});
-  TriangleMesh mesh = Hand().Pose(angles);
+  Renderer r(TestHand(), RenderOptions{});
+  TriangleMesh mesh = TestHand().Pose(angles);
   for (double az : kPaperAzimuths) {
     GrayImage img = r.Render(mesh, {az, 0});
     fs::path p = GoldenPath(pose, az);
@@ -94,19 +90,19 @@ TEST(HandRender, GoldenFlexedPose) { CheckGolden("flexed", Flexed()); }
 TEST(HandRender, GoldenComparisonDetectsAChangedPose) {
   // The tolerance must not hide a posture change of a few degrees.
   if (UpdateGolden()) GTEST_SKIP();
-  Renderer r(Hand(), RenderOptions{});
+  Renderer r(TestHand(), RenderOptions{});
   JointAngles a = Flexed();
   a[kIndexMcp] += 12;
   a[kIndexPip] += 12;
   GrayImage golden = ReadPngGray(GoldenPath("flexed", 40));
-  Diff d = Compare(r.Render(Hand().Pose(a), {40, 0}), golden);
+  Diff d = Compare(r.Render(TestHand().Pose(a), {40, 0}), golden);
   EXPECT_TRUE(d.mean_abs >= 1.0 || d.share_over_16 >= 0.01) << d.mean_abs << " " << d.share_over_16;
 }
 
 TEST(HandRender, HandStaysInsideTheFrame) {
-  Renderer r(Hand(), RenderOptions{});
+  Renderer r(TestHand(), RenderOptions{});
   for (const JointAngles& a : {JointAngles(JointAngles::Zero()), Flexed(), Fist()}) {
-    TriangleMesh mesh = Hand().Pose(a);
+    TriangleMesh mesh = TestHand().Pose(a);
     for (double el : {-30.0, 0.0, 30.0})
       for (double az : kPaperAzimuths) {
         GrayImage img = r.Render(mesh, {az, el});
@@ -121,7 +117,7 @@ TEST(HandRender, HandStaysInsideTheFrame) {
 }
 
 TEST(HandRender, UprightWellFramedAndThumbOnTheThumbSide) {
-  const HandModel& hand = Hand();
+  const HandModel& hand = TestHand();
   Renderer r(hand, RenderOptions{});
   TriangleMesh rest = hand.Pose(JointAngles::Zero());
   GrayImage img = r.Render(rest, {0, 0});
@@ -152,9 +148,9 @@ TEST(HandRender, BackFaceCullingIsInvisibleOnTheClosedHand) {
   // outwards: then every back face is hidden behind a front face anyway.
   RenderOptions two_sided;
   two_sided.cull_backfaces = false;
-  Renderer culled(Hand(), RenderOptions{}), full(Hand(), two_sided);
+  Renderer culled(TestHand(), RenderOptions{}), full(TestHand(), two_sided);
   for (const JointAngles& a : {JointAngles(JointAngles::Zero()), Fist()}) {
-    TriangleMesh mesh = Hand().Pose(a);
+    TriangleMesh mesh = TestHand().Pose(a);
     for (double az : {-80.0, 0.0, 40.0}) {
       GrayImage x = culled.Render(mesh, {az, 20}), y = full.Render(mesh, {az, 20});
       EXPECT_LT(Compare(x, y).mean_abs, 0.05) << "az " << az;
@@ -165,9 +161,9 @@ TEST(HandRender, BackFaceCullingIsInvisibleOnTheClosedHand) {
 TEST(HandRender, CameraIsFixedPerViewWhateverThePose) {
   // The camera comes from the rest hand: posing must not re-centre it, so an
   // unmoved part (the forearm stub) renders identically.
-  Renderer r(Hand(), RenderOptions{});
-  GrayImage a = r.Render(Hand().Pose(JointAngles::Zero()), {20, 0});
-  GrayImage b = r.Render(Hand().Pose(Fist()), {20, 0});
+  Renderer r(TestHand(), RenderOptions{});
+  GrayImage a = r.Render(TestHand().Pose(JointAngles::Zero()), {20, 0});
+  GrayImage b = r.Render(TestHand().Pose(Fist()), {20, 0});
   int bottom_rows_equal = 0;
   for (int y = a.height - 20; y < a.height; ++y) {
     bool same = true;
