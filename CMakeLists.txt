@@ -156,7 +156,7 @@ function(grasptune_module name)
     target_compile_definitions(test_${name} PRIVATE
       GRASPTUNE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GRASPTUNE_BINARY_DIR="${CMAKE_BINARY_DIR}")
     gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60
-      PROPERTIES ENVIRONMENT "GRASPTUNE_HAND=${CMAKE_SOURCE_DIR}/data/hand/right.glb")
+      PROPERTIES ENVIRONMENT "GRASPTUNE_HAND=${CMAKE_SOURCE_DIR}/data/hand/right.glb" LABELS ${name})
   endif()
 endfunction()
 

@@ -4,6 +4,7 @@
 #   make bench      set up, build, run the benchmarks
 #   make ablation   each departure of preset best from the paper switched off alone, on `paper`
 #   make test-sanitize  the suite under ASan+UBSan, the threaded tests under TSan
+#   make test-sanitize-inputs  (.ci/run) the input readers' tests under ASan+UBSan
 #   make fuzz [FUZZ_SECONDS=N]  every libFuzzer harness in fuzz/ for N s each
 BUILD ?= build
 JOBS ?= $(shell nproc)
@@ -13,7 +14,14 @@ FUZZ_SECONDS ?= 60
 # The tests that run threads (generator, bank training, estimation, PCA).
 TSAN_TESTS ?= Generator|Bank|Estimate|Thread|Parallel|Concurrent|Pca|Hog
 
-.PHONY: all setup configure build test reproduce bench clean test-sanitize fuzz ablation
+# The CI's sanitizer run: the readers of untrusted input (data sets, models,
+# PNG, glTF, grasp tables) and the stages they feed, under ASan + UBSan; the
+# pose sampling tests (minutes under ASan) are left to test-sanitize.
+SAN_INPUT_TARGETS = test_util test_hand test_grasp test_dataset test_nn test_bank
+SAN_INPUT_LABELS = ^(util|hand|grasp|dataset|nn|bank)$$
+SAN_INPUT_EXCLUDE = ^(PaperProtocol|Action)\.
+
+.PHONY: all setup configure configure-asan build test reproduce bench clean test-sanitize test-sanitize-inputs fuzz ablation
 
 all: build
 
@@ -47,9 +55,16 @@ bench: build
 # ThreadSanitizer about OpenMP's own synchronisation (libgomp cannot).
 SAN_CMAKE = -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
 
-test-sanitize:
+configure-asan:
 	@GRASPTUNE_WITH_CLANG=1 bash scripts/setup
 	@cmake -S . -B build-asan $(SAN_CMAKE) -DGRASPTUNE_SANITIZE=address,undefined > build-asan.configure.log 2>&1 || { cat build-asan.configure.log; exit 1; }
+
+test-sanitize-inputs: configure-asan
+	@cmake --build build-asan -j $(JOBS) --target $(SAN_INPUT_TARGETS)
+	cd build-asan && UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS) --timeout 1800 \
+	  -L '$(SAN_INPUT_LABELS)' -E '$(SAN_INPUT_EXCLUDE)'
+
+test-sanitize: configure-asan
 	@cmake --build build-asan -j $(JOBS)
 	cd build-asan && UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS) --timeout 1800
 	@cmake -S . -B build-tsan $(SAN_CMAKE) -DGRASPTUNE_SANITIZE=thread > build-tsan.configure.log 2>&1 || { cat build-tsan.configure.log; exit 1; }
