@@ -53,7 +53,10 @@ bench: build
 
 # clang + LLVM's OpenMP for the sanitizer builds: its Archer tool tells
 # ThreadSanitizer about OpenMP's own synchronisation (libgomp cannot).
-SAN_CMAKE = -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
+# -O1: a third less compile time than -O2 under ASan + UBSan, and what the
+# sanitizers' and libFuzzer's documentation use.
+SAN_CMAKE = -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG"
 
 configure-asan:
 	@GRASPTUNE_WITH_CLANG=1 bash scripts/setup

@@ -28,7 +28,7 @@ struct MdnScratch {
 };
 }  // namespace
 
-double MdnOutputLoss(const MdnShape& s, const Eigen::MatrixXd& y, const Eigen::MatrixXd& t,
+double MdnOutputLoss(const MdnShape& s, const Eigen::MatrixXd& y, const Eigen::Ref<const Eigen::MatrixXd>& t,
                      Eigen::MatrixXd* dy) {
   const int k = s.kernels, dof = s.outputs;
   const Eigen::Index n = y.cols();

@@ -41,7 +41,7 @@ int MostProbableKernel(const T* logits, int kernels) {
 // y: activations (shape.rows() x N, layout in nn/mdn.h); t: targets (outputs x N).
 // Returns the summed negative log-likelihood; with dy, writes dE/dy (same
 // shape as y).
-double MdnOutputLoss(const MdnShape& shape, const Eigen::MatrixXd& y, const Eigen::MatrixXd& t,
+double MdnOutputLoss(const MdnShape& shape, const Eigen::MatrixXd& y, const Eigen::Ref<const Eigen::MatrixXd>& t,
                      Eigen::MatrixXd* dy);
 
 // Mixing coefficients (K x N) and widths (K x N) from the activations.

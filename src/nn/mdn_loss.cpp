@@ -1,4 +1,5 @@
 #include "nn/batching.h"
+#include "nn/blocked_loss.h"
 #include "nn/mdn.h"
 #include "nn/mdn_core.h"
 #include "nn/mlp_core.h"
@@ -12,14 +13,18 @@ double Nll(const MdnSizes& m, int num_parameters, const Eigen::VectorXd& w, cons
            const Eigen::MatrixXd& t, Eigen::VectorXd* g) {
   GT_CHECK(w.size() == num_parameters);
   const MdnShape shape{m.kernels, m.outputs, m.sigma_floor};
-  SingleThreadedEigen single_threaded;
-  thread_local MlpActivations act;
-  thread_local Eigen::MatrixXd dy;
-  MdnForward(m.inputs, m.hidden, shape, w.data(), x, &act);
-  if (!g) return MdnOutputLoss(shape, act.output, t, nullptr);
-  const double loss = MdnOutputLoss(shape, act.output, t, &dy);
-  MlpBackward({m.inputs, m.hidden, shape.rows()}, w.data(), x, act, dy, g);
-  return loss;
+  return BlockedLoss(x.cols(), g, [&](Eigen::Index begin, Eigen::Index count, Eigen::VectorXd* block_g) {
+    SingleThreadedEigen single_threaded;
+    thread_local MlpActivations act;
+    thread_local Eigen::MatrixXd dy;
+    const auto xb = x.middleCols(begin, count);
+    const auto tb = t.middleCols(begin, count);
+    MdnForward(m.inputs, m.hidden, shape, w.data(), xb, &act);
+    if (!block_g) return MdnOutputLoss(shape, act.output, tb, nullptr);
+    const double loss = MdnOutputLoss(shape, act.output, tb, &dy);
+    MlpBackward({m.inputs, m.hidden, shape.rows()}, w.data(), xb, act, dy, block_g);
+    return loss;
+  });
 }
 
 }  // namespace

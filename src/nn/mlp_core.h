@@ -21,6 +21,8 @@ struct MlpActivations {
   Eigen::MatrixXd output;               // linear outputs, out x N
 };
 
+// tanh of every element, vectorised (through exp); within 4e-16 of std::tanh.
+void TanhInPlace(Eigen::MatrixXd& a);
 // x: in x N (standardised). Fills act.
 void MlpForward(const std::vector<int>& sizes, const double* w, const Eigen::Ref<const Eigen::MatrixXd>& x,
                 MlpActivations* act);

@@ -1,6 +1,7 @@
 #include <cmath>
 
 #include "nn/batching.h"
+#include "nn/blocked_loss.h"
 #include "nn/mlp.h"
 #include "nn/mlp_core.h"
 #include "nn/single_thread.h"
@@ -12,14 +13,17 @@ namespace {
 double SumOfSquares(const std::vector<int>& sizes, const Eigen::VectorXd& w, const Eigen::MatrixXd& x,
                     const Eigen::MatrixXd& t, Eigen::VectorXd* g) {
   GT_CHECK(w.size() == MlpParameterCount(sizes));
-  SingleThreadedEigen single_threaded;
-  thread_local MlpActivations act;
-  thread_local Eigen::MatrixXd residual;
-  MlpForward(sizes, w.data(), x, &act);
-  residual = act.output - t;
-  const double loss = 0.5 * residual.squaredNorm();
-  if (g) MlpBackward(sizes, w.data(), x, act, residual, g);
-  return loss;
+  return BlockedLoss(x.cols(), g, [&](Eigen::Index begin, Eigen::Index count, Eigen::VectorXd* block_g) {
+    SingleThreadedEigen single_threaded;
+    thread_local MlpActivations act;
+    thread_local Eigen::MatrixXd residual;
+    const auto xb = x.middleCols(begin, count);
+    MlpForward(sizes, w.data(), xb, &act);
+    residual = act.output - t.middleCols(begin, count);
+    const double loss = 0.5 * residual.squaredNorm();
+    if (block_g) MlpBackward(sizes, w.data(), xb, act, residual, block_g);
+    return loss;
+  });
 }
 
 }  // namespace

@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "nn/mlp.h"
+#include "nn/mlp_core.h"
 #include "test_problems.h"
 #include "util/error.h"
 
@@ -83,6 +87,26 @@ TEST(Mlp, SaveLoadRoundTrip) {
   corrupt[bytes.size() / 2] ^= 1;
   EXPECT_THROW({ ArchiveReader c(corrupt, "test", "mem"); Mlp::Load(c); }, Error);
   EXPECT_THROW({ ArchiveReader c(bytes.substr(0, bytes.size() - 9), "test", "mem"); Mlp::Load(c); }, Error);
+}
+
+TEST(Mlp, VectorisedTanhMatchesStdTanh) {
+  Eigen::MatrixXd a(3, 4001);
+  for (int i = 0; i < a.cols(); ++i)
+    for (int r = 0; r < 3; ++r) a(r, i) = (i - 2000) * (r == 0 ? 1e-3 : r == 1 ? 1e-2 : 0.5);  // to +-1000
+  Eigen::MatrixXd t = a;
+  TanhInPlace(t);
+  double worst = 0;
+  for (int i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(t.data()[i] - std::tanh(a.data()[i])));
+  EXPECT_LE(worst, 4e-16);
+  EXPECT_EQ(t(0, 2000), 0.0);  // tanh(0) exactly
+  Eigen::MatrixXd special(1, 4);
+  special << std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+      std::numeric_limits<double>::quiet_NaN(), 800.0;
+  TanhInPlace(special);
+  EXPECT_EQ(special(0, 0), 1.0);
+  EXPECT_EQ(special(0, 1), -1.0);
+  EXPECT_TRUE(std::isnan(special(0, 2)));  // a diverged network stays visible
+  EXPECT_EQ(special(0, 3), 1.0);
 }
 
 TEST(Mlp, BadInputIsAnError) {

@@ -1,0 +1,107 @@
+// The full-batch losses are evaluated over fixed blocks of samples on
+// several threads: the same bytes with any thread count, and the sum of the
+// losses of the blocks' samples taken alone.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <random>
+
+#include "nn/blocked_loss.h"
+#include "nn/mdn.h"
+#include "nn/mlp.h"
+#include "nn/random.h"
+
+namespace grasptune {
+namespace {
+
+Eigen::MatrixXd NormalMatrix(int rows, int cols, std::mt19937_64& rng) {
+  Eigen::MatrixXd m(rows, cols);
+  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = Normal(rng);
+  return m;
+}
+
+// 1,000 samples: 4 blocks, the last one short.
+constexpr int kSamples = 1000;
+static_assert(kSamples > 3 * kLossBlockSamples && kSamples < 4 * kLossBlockSamples);
+
+struct Evaluation {
+  double loss;
+  Eigen::VectorXd gradient;
+};
+
+template <typename Loss>
+Evaluation EvaluateWithThreads(const Loss& loss, const Eigen::VectorXd& w, int threads) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  Evaluation e;
+  e.loss = loss.EvaluateWithGradient(w, &e.gradient);
+  omp_set_num_threads(saved);
+  return e;
+}
+
+template <typename Loss>
+void ExpectSameBytesWithAnyThreadCount(const Loss& loss, const Eigen::VectorXd& w) {
+  const Evaluation one = EvaluateWithThreads(loss, w, 1);
+  for (int threads : {2, 3}) {
+    const Evaluation e = EvaluateWithThreads(loss, w, threads);
+    EXPECT_EQ(e.loss, one.loss) << threads << " threads";
+    ASSERT_EQ(e.gradient.size(), one.gradient.size());
+    EXPECT_TRUE((e.gradient.array() == one.gradient.array()).all()) << threads << " threads";
+  }
+  EXPECT_EQ(loss.Evaluate(w), one.loss);  // the loss alone is the same sum
+}
+
+TEST(BlockedLoss, MdnIsTheSameBytesWithAnyThreadCountAndSumsItsBlocks) {
+  std::mt19937_64 rng(11);
+  Mdn mdn(5, 6, 3, 4);
+  const Eigen::MatrixXd x = NormalMatrix(kSamples, 5, rng), t = NormalMatrix(kSamples, 4, rng);
+  mdn.Init(t, rng);
+  const MdnLoss loss(mdn, x, t);
+  ExpectSameBytesWithAnyThreadCount(loss, mdn.parameters());
+  // The blocked sum equals the losses of two halves evaluated alone.
+  const MdnLoss first(mdn, x.topRows(500), t.topRows(500)), second(mdn, x.bottomRows(500), t.bottomRows(500));
+  Eigen::VectorXd g, g1, g2;
+  const double whole = loss.EvaluateWithGradient(mdn.parameters(), &g);
+  const double parts = first.EvaluateWithGradient(mdn.parameters(), &g1) + second.EvaluateWithGradient(mdn.parameters(), &g2);
+  EXPECT_NEAR(whole, parts, 1e-10 * std::abs(whole));
+  EXPECT_LT((g - g1 - g2).lpNorm<Eigen::Infinity>(), 1e-10 * g.lpNorm<Eigen::Infinity>());
+}
+
+TEST(BlockedLoss, MlpIsTheSameBytesWithAnyThreadCountAndSumsItsBlocks) {
+  std::mt19937_64 rng(12);
+  Mlp mlp({4, 7, 6});
+  mlp.InitRandom(rng);
+  const Eigen::MatrixXd x = NormalMatrix(kSamples, 4, rng), t = NormalMatrix(kSamples, 6, rng);
+  const MlpLoss loss(mlp, x, t);
+  ExpectSameBytesWithAnyThreadCount(loss, mlp.parameters());
+  const MlpLoss first(mlp, x.topRows(300), t.topRows(300)), second(mlp, x.bottomRows(700), t.bottomRows(700));
+  Eigen::VectorXd g, g1, g2;
+  const double whole = loss.EvaluateWithGradient(mlp.parameters(), &g);
+  const double parts = first.EvaluateWithGradient(mlp.parameters(), &g1) + second.EvaluateWithGradient(mlp.parameters(), &g2);
+  EXPECT_NEAR(whole, parts, 1e-10 * std::abs(whole));
+  EXPECT_LT((g - g1 - g2).lpNorm<Eigen::Infinity>(), 1e-10 * g.lpNorm<Eigen::Infinity>());
+}
+
+TEST(BlockedLoss, BlocksAreFixedBySampleCountAlone) {
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> seen;
+  BlockedLoss(kSamples, nullptr, [&](Eigen::Index begin, Eigen::Index count, Eigen::VectorXd*) {
+#pragma omp critical
+    seen.emplace_back(begin, count);
+    return 0.0;
+  });
+  std::sort(seen.begin(), seen.end());
+  ASSERT_EQ(seen.size(), 4u);
+  EXPECT_EQ(seen[0], std::make_pair(Eigen::Index(0), kLossBlockSamples));
+  EXPECT_EQ(seen[3], std::make_pair(3 * kLossBlockSamples, kSamples - 3 * kLossBlockSamples));
+  int calls = 0;
+  BlockedLoss(kLossBlockSamples, nullptr, [&](Eigen::Index begin, Eigen::Index count, Eigen::VectorXd*) {
+    ++calls;
+    EXPECT_EQ(begin, 0);
+    EXPECT_EQ(count, kLossBlockSamples);
+    return 0.0;
+  });
+  EXPECT_EQ(calls, 1);
+}
+
+}  // namespace
+}  // namespace grasptune
