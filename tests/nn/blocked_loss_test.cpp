@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "nn/blocked_loss.h"
@@ -51,6 +53,16 @@ void ExpectSameBytesWithAnyThreadCount(const Loss& loss, const Eigen::VectorXd& 
   EXPECT_EQ(loss.Evaluate(w), one.loss);  // the loss alone is the same sum
 }
 
+// The blocked sum equals the losses of two parts of the samples evaluated alone.
+template <typename Loss>
+void ExpectSumOfParts(const Loss& whole, const Loss& first, const Loss& second, const Eigen::VectorXd& w) {
+  Eigen::VectorXd g, g1, g2;
+  const double all = whole.EvaluateWithGradient(w, &g);
+  const double parts = first.EvaluateWithGradient(w, &g1) + second.EvaluateWithGradient(w, &g2);
+  EXPECT_NEAR(all, parts, 1e-10 * std::abs(all));
+  EXPECT_LT((g - g1 - g2).lpNorm<Eigen::Infinity>(), 1e-10 * g.lpNorm<Eigen::Infinity>());
+}
+
 TEST(BlockedLoss, MdnIsTheSameBytesWithAnyThreadCountAndSumsItsBlocks) {
   std::mt19937_64 rng(11);
   Mdn mdn(5, 6, 3, 4);
@@ -58,13 +70,8 @@ TEST(BlockedLoss, MdnIsTheSameBytesWithAnyThreadCountAndSumsItsBlocks) {
   mdn.Init(t, rng);
   const MdnLoss loss(mdn, x, t);
   ExpectSameBytesWithAnyThreadCount(loss, mdn.parameters());
-  // The blocked sum equals the losses of two halves evaluated alone.
-  const MdnLoss first(mdn, x.topRows(500), t.topRows(500)), second(mdn, x.bottomRows(500), t.bottomRows(500));
-  Eigen::VectorXd g, g1, g2;
-  const double whole = loss.EvaluateWithGradient(mdn.parameters(), &g);
-  const double parts = first.EvaluateWithGradient(mdn.parameters(), &g1) + second.EvaluateWithGradient(mdn.parameters(), &g2);
-  EXPECT_NEAR(whole, parts, 1e-10 * std::abs(whole));
-  EXPECT_LT((g - g1 - g2).lpNorm<Eigen::Infinity>(), 1e-10 * g.lpNorm<Eigen::Infinity>());
+  ExpectSumOfParts(loss, MdnLoss(mdn, x.topRows(500), t.topRows(500)), MdnLoss(mdn, x.bottomRows(500), t.bottomRows(500)),
+                   mdn.parameters());
 }
 
 TEST(BlockedLoss, MlpIsTheSameBytesWithAnyThreadCountAndSumsItsBlocks) {
@@ -74,12 +81,8 @@ TEST(BlockedLoss, MlpIsTheSameBytesWithAnyThreadCountAndSumsItsBlocks) {
   const Eigen::MatrixXd x = NormalMatrix(kSamples, 4, rng), t = NormalMatrix(kSamples, 6, rng);
   const MlpLoss loss(mlp, x, t);
   ExpectSameBytesWithAnyThreadCount(loss, mlp.parameters());
-  const MlpLoss first(mlp, x.topRows(300), t.topRows(300)), second(mlp, x.bottomRows(700), t.bottomRows(700));
-  Eigen::VectorXd g, g1, g2;
-  const double whole = loss.EvaluateWithGradient(mlp.parameters(), &g);
-  const double parts = first.EvaluateWithGradient(mlp.parameters(), &g1) + second.EvaluateWithGradient(mlp.parameters(), &g2);
-  EXPECT_NEAR(whole, parts, 1e-10 * std::abs(whole));
-  EXPECT_LT((g - g1 - g2).lpNorm<Eigen::Infinity>(), 1e-10 * g.lpNorm<Eigen::Infinity>());
+  ExpectSumOfParts(loss, MlpLoss(mlp, x.topRows(300), t.topRows(300)), MlpLoss(mlp, x.bottomRows(700), t.bottomRows(700)),
+                   mlp.parameters());
 }
 
 TEST(BlockedLoss, BlocksAreFixedBySampleCountAlone) {
