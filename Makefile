@@ -11,8 +11,9 @@ JOBS ?= $(shell nproc)
 OUT ?= out
 
 FUZZ_SECONDS ?= 60
-# The tests that run threads (generator, bank training, estimation, PCA).
-TSAN_TESTS ?= Generator|Bank|Estimate|Thread|Parallel|Concurrent|Pca|Hog
+# The tests that run threads (generator, bank training, estimation, PCA, the
+# networks' blocked losses).
+TSAN_TESTS ?= Generator|Bank|Estimate|Thread|Parallel|Concurrent|Pca|Hog|BlockedLoss
 
 # The CI's sanitizer run: the readers of untrusted input (data sets, models,
 # PNG, glTF, grasp tables) and the stages they feed, under ASan + UBSan; the

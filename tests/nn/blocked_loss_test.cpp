@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <random>
 
 #include "nn/blocked_loss.h"
@@ -87,8 +88,9 @@ TEST(BlockedLoss, MlpIsTheSameBytesWithAnyThreadCountAndSumsItsBlocks) {
 
 TEST(BlockedLoss, BlocksAreFixedBySampleCountAlone) {
   std::vector<std::pair<Eigen::Index, Eigen::Index>> seen;
+  std::mutex mu;
   BlockedLoss(kSamples, nullptr, [&](Eigen::Index begin, Eigen::Index count, Eigen::VectorXd*) {
-#pragma omp critical
+    std::lock_guard<std::mutex> lock(mu);
     seen.emplace_back(begin, count);
     return 0.0;
   });
