@@ -54,10 +54,12 @@ bench: build
 
 # clang + LLVM's OpenMP for the sanitizer builds: its Archer tool tells
 # ThreadSanitizer about OpenMP's own synchronisation (libgomp cannot).
-# -O1: a third less compile time than -O2 under ASan + UBSan, and what the
+# -O1: a quarter less compile time than -O2 under ASan + UBSan, and what the
 # sanitizers' and libFuzzer's documentation use.
 SAN_CMAKE = -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG"
+
+ASAN_CTEST = UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS) --timeout 1800
 
 configure-asan:
 	@GRASPTUNE_WITH_CLANG=1 bash scripts/setup
@@ -65,12 +67,11 @@ configure-asan:
 
 test-sanitize-inputs: configure-asan
 	@cmake --build build-asan -j $(JOBS) --target $(SAN_INPUT_TARGETS)
-	cd build-asan && UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS) --timeout 1800 \
-	  -L '$(SAN_INPUT_LABELS)' -E '$(SAN_INPUT_EXCLUDE)'
+	cd build-asan && $(ASAN_CTEST) -L '$(SAN_INPUT_LABELS)' -E '$(SAN_INPUT_EXCLUDE)'
 
 test-sanitize: configure-asan
 	@cmake --build build-asan -j $(JOBS)
-	cd build-asan && UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS) --timeout 1800
+	cd build-asan && $(ASAN_CTEST)
 	@cmake -S . -B build-tsan $(SAN_CMAKE) -DGRASPTUNE_SANITIZE=thread > build-tsan.configure.log 2>&1 || { cat build-tsan.configure.log; exit 1; }
 	@cmake --build build-tsan -j $(JOBS)
 	cd build-tsan && OMP_TOOL_LIBRARIES=$$(ls /usr/lib/llvm-*/lib/libarcher.so | tail -1) \

@@ -1,5 +1,6 @@
 #include "cli/bitmap_font.h"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 
@@ -81,6 +82,16 @@ const uint8_t* GlyphRows(char c) {
 int TextWidth(const std::string& text, int scale) {
   if (text.empty()) return 0;
   return (int(text.size()) * kGlyphAdvance - (kGlyphAdvance - kGlyphWidth)) * scale;
+}
+
+void FillRect(RgbImage& image, int x0, int y0, int w, int h, Rgb color) {
+  for (int y = std::max(0, y0); y < std::min(image.height, y0 + h); ++y)
+    for (int x = std::max(0, x0); x < std::min(image.width, x0 + w); ++x) {
+      uint8_t* p = image.at(x, y);
+      p[0] = color.r;
+      p[1] = color.g;
+      p[2] = color.b;
+    }
 }
 
 void DrawText(RgbImage& image, int x, int y, const std::string& text, Rgb color, int scale) {

@@ -22,5 +22,8 @@ const uint8_t* GlyphRows(char c);
 int TextWidth(const std::string& text, int scale = 1);
 // Draws `text` with its top-left corner at (x, y); clipped to the image.
 void DrawText(RgbImage& image, int x, int y, const std::string& text, Rgb color, int scale = 1);
+// Fills the w x h rectangle with its top-left corner at (x0, y0); clipped to
+// the image.
+void FillRect(RgbImage& image, int x0, int y0, int w, int h, Rgb color);
 
 }  // namespace grasptune

@@ -19,16 +19,6 @@ constexpr Rgb kText{235, 235, 235}, kHeader{255, 210, 80}, kGrid{70, 70, 70},
     kGroup{40, 120, 200}, kPanel{22, 22, 22};
 constexpr int kLine = 1, kGroupLine = 3, kPad = 4;
 
-void FillRect(RgbImage& im, int x0, int y0, int w, int h, Rgb c) {
-  for (int y = std::max(0, y0); y < std::min(im.height, y0 + h); ++y)
-    for (int x = std::max(0, x0); x < std::min(im.width, x0 + w); ++x) {
-      uint8_t* p = im.at(x, y);
-      p[0] = c.r;
-      p[1] = c.g;
-      p[2] = c.b;
-    }
-}
-
 GrayImage Scaled(const Dataset& d, size_t index, int scale) {
   GrayImage g(d.width * scale, d.height * scale);
   const uint8_t* src = d.image(index);

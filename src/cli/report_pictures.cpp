@@ -10,16 +10,6 @@
 namespace grasptune {
 namespace {
 
-void FillCorners(RgbImage& img, int x0, int y0, int x1, int y1, Rgb c) {
-  for (int y = std::max(0, y0); y < std::min(img.height, y1); ++y)
-    for (int x = std::max(0, x0); x < std::min(img.width, x1); ++x) {
-      uint8_t* p = img.at(x, y);
-      p[0] = c.r;
-      p[1] = c.g;
-      p[2] = c.b;
-    }
-}
-
 std::string Short(double v) { return v >= 10 ? fmt::format("{:.0f}", v) : fmt::format("{:.2g}", v); }
 
 }  // namespace
@@ -34,14 +24,14 @@ RgbImage BarChart(const std::string& title, const std::vector<BarGroup>& groups)
   if (!(top > 0) || !std::isfinite(top)) top = 1;
   DrawText(img, 8, 6, title, ink, 2);
   // Legend.
-  FillCorners(img, img.width - 110, 8, img.width - 102, 16, ours);
+  FillRect(img, img.width - 110, 8, 8, 8, ours);
   DrawText(img, img.width - 98, 9, "OURS", ink);
-  FillCorners(img, img.width - 60, 8, img.width - 52, 16, paper);
+  FillRect(img, img.width - 60, 8, 8, 8, paper);
   DrawText(img, img.width - 48, 9, "PAPER", ink);
   const int base = kTop + kPlot;
   for (int k = 0; k <= 4; ++k) {
     const int y = base - k * kPlot / 4;
-    FillCorners(img, kLeft, y, img.width - 4, y + 1, grid);
+    FillRect(img, kLeft, y, img.width - 4 - kLeft, 1, grid);
     DrawText(img, 2, y - 3, Short(top * k / 4), ink);
   }
   int x = kLeft + kGap;
@@ -49,7 +39,7 @@ RgbImage BarChart(const std::string& title, const std::vector<BarGroup>& groups)
     auto bar = [&](const std::optional<double>& v, int bx, Rgb c) {
       if (!v || !std::isfinite(*v)) return;
       const int h = int(std::lround(std::min(*v, top) / top * kPlot));
-      FillCorners(img, bx, base - h, bx + kBar, base, c);
+      FillRect(img, bx, base - h, kBar, h, c);
       DrawText(img, bx, base - h - 9, Short(*v), ink);
     };
     bar(g.ours, x, ours);
@@ -57,7 +47,7 @@ RgbImage BarChart(const std::string& title, const std::vector<BarGroup>& groups)
     DrawText(img, x + kBar - TextWidth(g.label) / 2, base + 6, g.label, ink);
     x += 2 * kBar + kGap;
   }
-  FillCorners(img, kLeft, base, img.width - 4, base + 1, ink);
+  FillRect(img, kLeft, base, img.width - 4 - kLeft, 1, ink);
   return img;
 }
 

@@ -7,6 +7,7 @@
 // thread.
 #include <Eigen/Core>
 #include <algorithm>
+#include <utility>
 #include <vector>
 
 #include "util/parallel.h"
@@ -32,7 +33,7 @@ double BlockedLoss(Eigen::Index samples, Eigen::VectorXd* g, const BlockLoss& bl
   double total = 0;
   for (double l : loss) total += l;
   if (g) {
-    *g = grad[0];
+    *g = std::move(grad[0]);
     for (long b = 1; b < blocks; ++b) *g += grad[b];
   }
   return total;

@@ -12,16 +12,12 @@
 #include "nn/blocked_loss.h"
 #include "nn/mdn.h"
 #include "nn/mlp.h"
-#include "nn/random.h"
+#include "test_problems.h"
 
 namespace grasptune {
 namespace {
 
-Eigen::MatrixXd NormalMatrix(int rows, int cols, std::mt19937_64& rng) {
-  Eigen::MatrixXd m(rows, cols);
-  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = Normal(rng);
-  return m;
-}
+using testing::NormalMatrix;
 
 // 1,000 samples: 4 blocks, the last one short.
 constexpr int kSamples = 1000;

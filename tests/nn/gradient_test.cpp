@@ -11,21 +11,18 @@
 #include "nn/mdn.h"
 #include "nn/mlp.h"
 #include "nn/random.h"
+#include "test_problems.h"
 
 namespace grasptune {
 namespace {
 
-Eigen::MatrixXd RandomMatrix(int r, int c, std::mt19937_64& rng, double scale = 1.0) {
-  Eigen::MatrixXd m(r, c);
-  for (int i = 0; i < m.size(); ++i) m.data()[i] = scale * Normal(rng);
-  return m;
-}
+using testing::NormalMatrix;
 
 TEST(Gradient, MlpMatchesFiniteDifferences) {
   std::mt19937_64 rng(7);
   Mlp mlp({3, 5, 4, 2});
   mlp.InitRandom(rng);
-  MlpLoss loss(mlp, RandomMatrix(20, 3, rng), RandomMatrix(20, 2, rng));
+  MlpLoss loss(mlp, NormalMatrix(20, 3, rng), NormalMatrix(20, 2, rng));
   GradientCheckResult r = CheckGradient(loss, mlp.parameters());
   EXPECT_TRUE(r.ok) << "max rel error " << r.max_rel_error << " at " << r.worst_index;
   EXPECT_LT(r.max_rel_error, 1e-6);
@@ -34,11 +31,11 @@ TEST(Gradient, MlpMatchesFiniteDifferences) {
 TEST(Gradient, MdnMatchesFiniteDifferences) {
   std::mt19937_64 rng(11);
   Mdn mdn(3, 4, 3, 2);
-  Eigen::MatrixXd t = RandomMatrix(25, 2, rng);
+  Eigen::MatrixXd t = NormalMatrix(25, 2, rng);
   mdn.Init(t, rng);
   // Move away from the symmetric start so every term of the gradient matters.
-  mdn.parameters() += RandomMatrix(mdn.num_parameters(), 1, rng, 0.3);
-  MdnLoss loss(mdn, RandomMatrix(25, 3, rng), t);
+  mdn.parameters() += NormalMatrix(mdn.num_parameters(), 1, rng, 0.3);
+  MdnLoss loss(mdn, NormalMatrix(25, 3, rng), t);
   GradientCheckResult r = CheckGradient(loss, mdn.parameters());
   EXPECT_TRUE(r.ok) << "max rel error " << r.max_rel_error << " at " << r.worst_index;
   EXPECT_LT(r.max_rel_error, 1e-6);
@@ -48,9 +45,9 @@ TEST(Gradient, MdnHighDimensionalTargetsStayFinite) {
   // 16 outputs with narrow kernels: the naive likelihood product underflows.
   std::mt19937_64 rng(3);
   Mdn mdn(4, 3, 5, 16);
-  Eigen::MatrixXd t = RandomMatrix(30, 16, rng, 5.0);
+  Eigen::MatrixXd t = NormalMatrix(30, 16, rng, 5.0);
   mdn.Init(t, rng);
-  MdnLoss loss(mdn, RandomMatrix(30, 4, rng), t);
+  MdnLoss loss(mdn, NormalMatrix(30, 4, rng), t);
   Eigen::VectorXd w = mdn.parameters();
   Eigen::VectorXd g;
   const double e = loss.EvaluateWithGradient(w, &g);
@@ -62,9 +59,9 @@ TEST(Gradient, MdnHighDimensionalTargetsStayFinite) {
 TEST(Gradient, BatchesSumToTheFullGradient) {
   std::mt19937_64 rng(5);
   Mdn mdn(2, 3, 2, 2);
-  Eigen::MatrixXd t = RandomMatrix(10, 2, rng);
+  Eigen::MatrixXd t = NormalMatrix(10, 2, rng);
   mdn.Init(t, rng);
-  MdnLoss loss(mdn, RandomMatrix(10, 2, rng), t);
+  MdnLoss loss(mdn, NormalMatrix(10, 2, rng), t);
   std::vector<int> order;
   ShuffleOrder(order, loss.num_samples(), 99);
   Eigen::VectorXd full, part, sum = Eigen::VectorXd::Zero(mdn.num_parameters());

@@ -9,6 +9,13 @@
 
 namespace grasptune::testing {
 
+// rows x cols of independent N(0, scale^2) draws, in storage order.
+inline Eigen::MatrixXd NormalMatrix(int rows, int cols, std::mt19937_64& rng, double scale = 1.0) {
+  Eigen::MatrixXd m(rows, cols);
+  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = scale * Normal(rng);
+  return m;
+}
+
 // 0.5 ||A w - b||^2 with a known minimiser w* = (A^T A)^-1 A^T b.
 class LeastSquares : public DifferentiableFunction {
  public:
