@@ -29,10 +29,13 @@ class CompiledModule {
   // features: n x D (row-major, raw feature units). Writes n x 16 candidate
   // poses (the mean of the most probable kernel, degrees) and n squared
   // errors ||x - forward(t)||^2.
+  // This is the reference: estimation runs ModuleGroup (bank/module_group.h),
+  // eight modules side by side, which gives the same bytes.
   void Evaluate(const float* features, int n, float* poses, int pose_stride, float* errors,
                 int error_stride, ModuleScratch& s) const;
 
  private:
+  friend class ModuleGroup;
   int dims_ = 0, hidden_ = 0, kernels_ = 0, forward_hidden_ = 0;
   RowMatrixF w1_, wl_, wm_, f1_, f2_;  // D x H, H x K, H x (16 K), 16 x L, L x D
   RowMatrixF skip_;                    // D x 16, or empty without a skip path

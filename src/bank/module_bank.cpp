@@ -18,7 +18,7 @@ constexpr int kBlock = 32;
 struct BlockScratch {
   std::vector<float> pixels;
   RowMatrixF candidates;  // n x (M * 16)
-  ModuleScratch module;
+  GroupScratch group;
 };
 
 BlockScratch& ThreadScratch() {
@@ -62,6 +62,17 @@ void ModuleBank::Compile() {
     if (compiled_.back().dims() != extractor_->output_dim())
       Fail("module {} expects {} features, the extractor gives {}", m.key.Label(), compiled_.back().dims(),
            extractor_->output_dim());
+  }
+  groups_.clear();
+  group_first_.clear();
+  for (size_t j = 0; j < compiled_.size();) {
+    std::vector<const CompiledModule*> run{&compiled_[j]};
+    while (j + run.size() < compiled_.size() && int(run.size()) < ModuleGroup::kMaxModules &&
+           ModuleGroup::SameShape(compiled_[j], compiled_[j + run.size()]))
+      run.push_back(&compiled_[j + run.size()]);
+    group_first_.push_back(int(j));
+    groups_.emplace_back(run);
+    j += run.size();
   }
 }
 
@@ -116,8 +127,10 @@ void ModuleBank::EstimateBlock(const uint8_t* images, int n, const EstimateOptio
   projector_.Project(images, n, x, s.pixels);
   s.candidates.resize(n, m * kNumAngles);
   float* err = out->errors.data() + row0 * m;
-  for (int j = 0; j < m; ++j)
-    compiled_[j].Evaluate(x, n, s.candidates.data() + j * kNumAngles, int(s.candidates.cols()), err + j, m, s.module);
+  for (size_t g = 0; g < groups_.size(); ++g) {
+    const int j = group_first_[g];
+    groups_[g].Evaluate(x, n, s.candidates.data() + j * kNumAngles, int(s.candidates.cols()), err + j, m, s.group);
+  }
   for (int i = 0; i < n; ++i) {
     const float* e = err + size_t(i) * m;
     const int best = int(std::min_element(e, e + m) - e);  // first minimum on ties

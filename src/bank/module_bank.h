@@ -13,6 +13,7 @@
 #include "bank/compiled_module.h"
 #include "bank/image_projector.h"
 #include "bank/module.h"
+#include "bank/module_group.h"
 #include "features/feature_extractor.h"
 
 namespace grasptune {
@@ -75,6 +76,10 @@ class ModuleBank {
   nlohmann::json info_;
   ImageProjector projector_;
   std::vector<CompiledModule> compiled_;
+  // compiled_ in runs of up to 8 of one shape, in module order: group g
+  // holds modules group_first_[g] .. + groups_[g].size() - 1.
+  std::vector<ModuleGroup> groups_;
+  std::vector<int> group_first_;
 };
 
 }  // namespace grasptune

@@ -1,0 +1,62 @@
+#pragma once
+// Up to eight compiled modules of one shape evaluated side by side, a module
+// per SIMD lane: the image's features are broadcast to every lane, each lane
+// reads its own module's weights. The candidate pose (the mean of each
+// module's own most probable kernel, the skip path and the clamp) is computed
+// module by module, eight angles per vector, and transposed into lanes for
+// the forward models. Every lane does exactly the operations of
+// CompiledModule::Evaluate, in its order (fused multiply-adds, k ascending,
+// the same tanh), so a candidate and its error are the same bytes as the
+// one-module reference's, whatever the batch, the group or the thread.
+// One image costs the same as a batch of them per image: this is what makes
+// single images fast.
+#include <vector>
+
+#include "bank/compiled_module.h"
+
+namespace grasptune {
+
+struct GroupScratch {
+  std::vector<float> hidden, logits, poses, by_module, forward_hidden, expected;
+};
+
+class ModuleGroup {
+ public:
+  static constexpr int kMaxModules = 8;
+  // Whether two modules can share a group: the same layer sizes, and both
+  // with (or both without) a skip path and a pose clamp.
+  static bool SameShape(const CompiledModule& a, const CompiledModule& b);
+  // 1..kMaxModules modules of one shape (SameShape); throws Error otherwise.
+  explicit ModuleGroup(const std::vector<const CompiledModule*>& modules);
+  int size() const { return size_; }
+  int dims() const { return dims_; }
+
+  // Like CompiledModule::Evaluate for every module at once. Module j's
+  // candidate for sample i goes to poses + i * pose_stride + j * 16, its
+  // error to errors + i * error_stride + j.
+  void Evaluate(const float* features, int n, float* poses, int pose_stride, float* errors, int error_stride,
+                GroupScratch& s) const;
+  // The same with portable code instead of the CPU's vectors (for tests:
+  // the bytes are the same).
+  void EvaluatePortable(const float* features, int n, float* poses, int pose_stride, float* errors,
+                        int error_stride, GroupScratch& s) const;
+
+ private:
+  template <class Lanes, int S>
+  void Step(const float* features, int i, float* poses, int pose_stride, GroupScratch& s) const;
+  template <class Lanes>
+  void Run(const float* features, int n, float* poses, int pose_stride, float* errors, int error_stride,
+           GroupScratch& s) const;
+  int size_ = 0, dims_ = 0, hidden_ = 0, kernels_ = 0, forward_hidden_ = 0;
+  bool skip_ = false, clamp_ = false;
+  // The layers evaluated in lanes, each matrix of CompiledModule (in x out,
+  // row-major) with a module per lane: element (r, c) of module j at
+  // [(r * cols + c) * 8 + j]; vectors likewise at [c * 8 + j]. Lanes past
+  // size() repeat module 0.
+  std::vector<float> w1_, b1_, wl_, bl_, f1_, c1_, f2_, c2_;
+  // The candidate's layers, module after module, each as CompiledModule
+  // holds it: wm (H x 16 K), bm (16 K), skip (D x 16), pose_min, pose_max (16).
+  std::vector<float> wm_, bm_, skip_w_, pose_min_, pose_max_;
+};
+
+}  // namespace grasptune
