@@ -47,7 +47,9 @@ BENCHMARK(BM_MlpEpoch)->Unit(benchmark::kMicrosecond);
 // decays as for real renderings (white noise would have no principal
 // subspace to find). Peer: bench/sklearn_pca_bench.py (scikit-learn's
 // randomized PCA of images built the same way). Uses omp_get_max_threads();
-// the fit's bytes do not depend on it.
+// the fit's bytes do not depend on it. Like the peer, one fit first that is
+// not timed (the process's first fit also pays for fresh memory and the
+// thread pool: about 0.15 s more here), then the median of 5.
 void BM_PcaFit(benchmark::State& state) {
   constexpr int kW = 135, kH = 98, kN = 2000, kPatterns = 60;
   std::mt19937_64 rng(3);
@@ -65,14 +67,16 @@ void BM_PcaFit(benchmark::State& state) {
     images.row(i) = (c * patterns).array() * 0.1f + 0.5f;
     for (int j = 0; j < kW * kH; ++j) images(i, j) += float(0.01 * Normal(rng));
   }
-  for (auto _ : state) {
+  auto fit = [&] {
     Pca pca(30);
     std::mt19937_64 fit_rng(4);
     pca.Fit(images, fit_rng);
     benchmark::DoNotOptimize(pca.basis().data());
-  }
+  };
+  fit();
+  for (auto _ : state) fit();
 }
-BENCHMARK(BM_PcaFit)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_PcaFit)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 }  // namespace grasptune

@@ -1,6 +1,9 @@
 #include "features/image_checks.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <vector>
 
 #include "util/error.h"
 #include "util/parallel.h"
@@ -10,7 +13,30 @@ namespace grasptune {
 void CheckImages(const std::string& what, const Eigen::Ref<const RowMatrixXf>& images) {
   if (images.rows() == 0 || images.cols() == 0)
     Fail("{}: no images to fit ({} x {})", what, images.rows(), images.cols());
-  if (!images.allFinite()) Fail("{}: images contain non-finite pixel values", what);
+  if (!AllFinite(images)) Fail("{}: images contain non-finite pixel values", what);
+}
+
+bool AllFinite(const Eigen::Ref<const RowMatrixXf>& images, int threads) {
+  // Eigen's allFinite() is a scalar loop here (44 ms for 2,000 images of
+  // 13,230 pixels). A float is finite unless its exponent bits are all ones:
+  // an integer test that vectorises, over fixed row blocks on the threads.
+  constexpr Eigen::Index kRows = 64;
+  const Eigen::Index n = images.rows(), p = images.cols();
+  const long blocks = long((n + kRows - 1) / kRows);
+  std::vector<uint8_t> bad(size_t(blocks), 0);
+  ParallelFor(blocks, threads, [&](long b) {
+    uint32_t any = 0;
+    for (Eigen::Index r = b * kRows; r < std::min(n, (b + 1) * kRows); ++r) {
+      const float* row = images.row(r).data();
+      for (Eigen::Index c = 0; c < p; ++c) {
+        uint32_t bits;
+        std::memcpy(&bits, row + c, sizeof bits);
+        any |= uint32_t((bits & 0x7f800000u) == 0x7f800000u);
+      }
+    }
+    bad[size_t(b)] = uint8_t(any);
+  });
+  return std::find(bad.begin(), bad.end(), uint8_t(1)) == bad.end();
 }
 
 void CheckTransformShapes(const std::string& what, const Eigen::Ref<const RowMatrixXf>& images,

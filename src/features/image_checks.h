@@ -8,6 +8,8 @@ namespace grasptune {
 
 // Throws Error naming `what` for empty or non-finite images.
 void CheckImages(const std::string& what, const Eigen::Ref<const RowMatrixXf>& images);
+// Whether every pixel is finite (blocks of rows on `threads`; 0: OpenMP's default).
+bool AllFinite(const Eigen::Ref<const RowMatrixXf>& images, int threads = 0);
 // Throws Error unless images have `pixels` columns and out is rows x dim.
 void CheckTransformShapes(const std::string& what, const Eigen::Ref<const RowMatrixXf>& images,
                           const Eigen::Ref<RowMatrixXf>& out, int pixels, int dim);

@@ -5,9 +5,12 @@
 #include <omp.h>
 
 #include <Eigen/Dense>
+#include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
+#include "features/image_checks.h"
 #include "features/top_eigen.h"
 #include "synthetic_images.h"
 #include "util/error.h"
@@ -256,6 +259,24 @@ TEST(Pca, BadInputIsAnError) {
   pca.Fit(testing::LowRankImages(20, 10, 3, 0.1, 1), rng);
   EXPECT_THROW(pca.Transform(RowMatrixXf::Zero(2, 11)), Error);
   EXPECT_THROW(pca.Reconstruct(RowMatrixXf::Zero(2, 4)), Error);
+}
+
+TEST(ImageChecks, AllFiniteFindsEveryKindOfNonFiniteAnywhere) {
+  // Blocks of rows on threads: a bad pixel in any block, at any column.
+  RowMatrixXf x = RowMatrixXf::Constant(150, 37, 0.5f);
+  x(0, 0) = std::numeric_limits<float>::max();
+  x(1, 1) = -std::numeric_limits<float>::max();
+  x(2, 2) = std::numeric_limits<float>::denorm_min();
+  x(3, 3) = -0.0f;
+  for (int threads : {1, 2, 3}) EXPECT_TRUE(AllFinite(x, threads)) << threads;
+  for (float v : {std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
+                  std::numeric_limits<float>::quiet_NaN(), -std::numeric_limits<float>::quiet_NaN()})
+    for (auto [r, c] : {std::pair{0, 0}, std::pair{63, 36}, std::pair{64, 0}, std::pair{149, 36}}) {
+      RowMatrixXf y = x;
+      y(r, c) = v;
+      for (int threads : {1, 2}) EXPECT_FALSE(AllFinite(y, threads)) << v << " at " << r << "," << c;
+    }
+  EXPECT_TRUE(AllFinite(RowMatrixXf(0, 5)));
 }
 
 TEST(Pca, ZeroVarianceComponentsStayOrthonormal) {
