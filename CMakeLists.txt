@@ -112,10 +112,10 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 # The int16 projection kernels: one file per instruction set, each built for
-# just that set and chosen at run time (src/bank/projection_kernel_choice.h).
+# just that set and chosen at run time (src/features/projection_kernel_choice.h).
 # The 256-bit ones are kept free of AVX-512 even in a native build.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set(kernel_dir ${CMAKE_SOURCE_DIR}/src/bank)
+  set(kernel_dir ${CMAKE_SOURCE_DIR}/src/features)
   set_source_files_properties(${kernel_dir}/projection_kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-mno-avx512f")
   set_source_files_properties(${kernel_dir}/projection_kernel_avxvnni.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mavxvnni;-mno-avx512f")
   set_source_files_properties(${kernel_dir}/projection_kernel_avx512bw.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bw")

@@ -13,7 +13,7 @@
 #include <random>
 
 #include "bank/module_bank.h"
-#include "bank/projection_kernel_choice.h"
+#include "features/projection_kernel_choice.h"
 #include "features/pca.h"
 
 namespace grasptune {

@@ -2,7 +2,7 @@
 // 8-bit images -> feature vectors, the hot path of estimation (about 90% of
 // the work). For PCA the pixel scale 1/255 and the mean are folded into the
 // basis, x = (B/255) p - B m. By default that is an exact int16 x int16
-// integer product of a quantised basis (bank/projection_kernel.h), with the
+// integer product of a quantised basis (features/projection_kernel.h), with the
 // fastest kernel the CPU has and the same bytes on every CPU; on request, one
 // float product per image straight from the converted bytes. Other
 // extractors go through their Transform(). Either way an image's features
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "bank/compiled_module.h"
-#include "bank/projection_kernel.h"
+#include "features/projection_kernel.h"
 #include "features/feature_extractor.h"
 
 namespace grasptune {

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "bank/projection_kernel_choice.h"
+#include "features/projection_kernel_choice.h"
 #include "cli/cli.h"
 #include "experiments/bank_builder.h"
 #include "experiments/results_files.h"

@@ -15,7 +15,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "bank/projection_kernel_choice.h"
+#include "features/projection_kernel_choice.h"
 #include "cli/cli.h"
 #include "cli/reproduce_report.h"
 #include "dataset/dataset_presets.h"

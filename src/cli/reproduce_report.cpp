@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "bank/projection_kernel_choice.h"
+#include "features/projection_kernel_choice.h"
 #include "cli/contact_sheet.h"
 #include "cli/report_pictures.h"
 #include "experiments/paper_results.h"

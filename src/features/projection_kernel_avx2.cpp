@@ -8,7 +8,7 @@
 #if defined(__x86_64__)
 #include <immintrin.h>
 
-#include "bank/projection_kernel_isa.h"
+#include "features/projection_kernel_isa.h"
 
 #if !defined(__AVX2__) || defined(__AVX512F__)
 #error "projection_kernel_avx2.cpp needs -mavx2 -mno-avx512f (see CMakeLists.txt)"
@@ -17,13 +17,13 @@
 namespace grasptune::int16 {
 namespace {
 
-#include "bank/projection_kernel_ymm.inc"
+#include "features/projection_kernel_ymm.inc"
 
 struct Isa : YmmOps {
   static V Dot(V acc, V p, V w) { return _mm256_add_epi32(acc, _mm256_madd_epi16(p, w)); }
 };
 
-#include "bank/projection_kernel_simd.inc"
+#include "features/projection_kernel_simd.inc"
 
 }  // namespace
 

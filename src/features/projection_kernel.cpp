@@ -1,4 +1,4 @@
-#include "bank/projection_kernel.h"
+#include "features/projection_kernel.h"
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <cpuid.h>

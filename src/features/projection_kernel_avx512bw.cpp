@@ -6,7 +6,7 @@
 #if defined(__x86_64__)
 #include <immintrin.h>
 
-#include "bank/projection_kernel_isa.h"
+#include "features/projection_kernel_isa.h"
 
 #if !defined(__AVX512BW__)
 #error "projection_kernel_avx512bw.cpp needs -mavx512f -mavx512bw (see CMakeLists.txt)"
@@ -15,13 +15,13 @@
 namespace grasptune::int16 {
 namespace {
 
-#include "bank/projection_kernel_zmm.inc"
+#include "features/projection_kernel_zmm.inc"
 
 struct Isa : ZmmOps {
   static V Dot(V acc, V p, V w) { return _mm512_add_epi32(acc, _mm512_madd_epi16(p, w)); }
 };
 
-#include "bank/projection_kernel_simd.inc"
+#include "features/projection_kernel_simd.inc"
 
 }  // namespace
 

@@ -8,8 +8,8 @@
 #include <random>
 #include <string>
 
-#include "bank/projection_kernel.h"
-#include "bank/projection_kernel_choice.h"
+#include "features/projection_kernel.h"
+#include "features/projection_kernel_choice.h"
 #include "util/error.h"
 
 namespace grasptune {

@@ -1,5 +1,5 @@
 #pragma once
-// Which int16 projection kernel runs (bank/projection_kernel.h). Every
+// Which int16 projection kernel runs (features/projection_kernel.h). Every
 // kernel gives the same integer sums, hence the same features to the byte;
 // they differ only in speed. The process uses the best one its CPU has,
 // chosen at run time, or the one GRASPTUNE_KERNEL names:

@@ -7,7 +7,7 @@
 #if defined(__x86_64__)
 #include <immintrin.h>
 
-#include "bank/projection_kernel_isa.h"
+#include "features/projection_kernel_isa.h"
 
 #if !defined(__AVXVNNI__) || defined(__AVX512F__)
 #error "projection_kernel_avxvnni.cpp needs -mavxvnni -mno-avx512f (see CMakeLists.txt)"
@@ -16,13 +16,13 @@
 namespace grasptune::int16 {
 namespace {
 
-#include "bank/projection_kernel_ymm.inc"
+#include "features/projection_kernel_ymm.inc"
 
 struct Isa : YmmOps {
   static V Dot(V acc, V p, V w) { return _mm256_dpwssd_avx_epi32(acc, p, w); }
 };
 
-#include "bank/projection_kernel_simd.inc"
+#include "features/projection_kernel_simd.inc"
 
 }  // namespace
 

@@ -1,8 +1,8 @@
 // The portable int16 projection: plain loops, one component of one image at
 // a time. The other kernels are checked against it bit for bit
-// (tests/bank/projection_kernels_test.cpp). No C++ library: see
+// (tests/features/projection_kernels_test.cpp). No C++ library: see
 // projection_kernel_isa.h.
-#include "bank/projection_kernel_isa.h"
+#include "features/projection_kernel_isa.h"
 
 namespace grasptune::int16 {
 

@@ -5,7 +5,7 @@
 #if defined(__x86_64__)
 #include <immintrin.h>
 
-#include "bank/projection_kernel_isa.h"
+#include "features/projection_kernel_isa.h"
 
 #if !defined(__AVX512BW__) || !defined(__AVX512VNNI__)
 #error "projection_kernel_avx512vnni.cpp needs -mavx512f -mavx512bw -mavx512vnni (see CMakeLists.txt)"
@@ -14,13 +14,13 @@
 namespace grasptune::int16 {
 namespace {
 
-#include "bank/projection_kernel_zmm.inc"
+#include "features/projection_kernel_zmm.inc"
 
 struct Isa : ZmmOps {
   static V Dot(V acc, V p, V w) { return _mm512_dpwssd_epi32(acc, p, w); }
 };
 
-#include "bank/projection_kernel_simd.inc"
+#include "features/projection_kernel_simd.inc"
 
 }  // namespace
 

@@ -2,7 +2,7 @@
 // The PCA projection x = B (p / 255 - m) of 8-bit images in integers: the
 // basis is quantised to int16 with one scale per component, the pixels are
 // widened to int16 and multiplied into int32 accumulators by one of several
-// kernels chosen at run time (bank/projection_kernel_choice.h: AVX2's
+// kernels chosen at run time (features/projection_kernel_choice.h: AVX2's
 // vpmaddwd, AVX512-VNNI's vpdpwssd, ..., or portable C++). Integer sums are
 // exact, so an image's features do not depend on how images are blocked,
 // batched or threaded, nor on the kernel or the CPU.
@@ -19,8 +19,8 @@
 
 #include <Eigen/Core>
 
-#include "bank/projection_kernel_choice.h"
-#include "bank/projection_kernel_isa.h"
+#include "features/projection_kernel_choice.h"
+#include "features/projection_kernel_isa.h"
 
 namespace grasptune {
 
