@@ -3,6 +3,9 @@
 // Compare with bench/torch_nn_bench.py (same sizes, PyTorch, 2 threads).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "features/pca.h"
 #include "nn/mdn.h"
 #include "nn/mlp.h"
@@ -45,7 +48,7 @@ BENCHMARK(BM_MlpEpoch)->Unit(benchmark::kMicrosecond);
 // 30 components of 2,000 images of 135 x 98 pixels. The images are random
 // mixtures of 60 smooth random patterns plus pixel noise, so the spectrum
 // decays as for real renderings (white noise would have no principal
-// subspace to find). Peer: bench/sklearn_pca_bench.py (scikit-learn's
+// subspace to find), rounded to 8-bit levels. Peer: bench/sklearn_pca_bench.py (scikit-learn's
 // randomized PCA of images built the same way). Uses omp_get_max_threads();
 // the fit's bytes do not depend on it. Like the peer, one fit first that is
 // not timed (the process's first fit also pays for fresh memory and the
@@ -67,6 +70,10 @@ void BM_PcaFit(benchmark::State& state) {
     images.row(i) = (c * patterns).array() * 0.1f + 0.5f;
     for (int j = 0; j < kW * kH; ++j) images(i, j) += float(0.01 * Normal(rng));
   }
+  // As 8-bit levels, like every image grasptune renders or reads (byte / 255):
+  // the PCA then takes its Gram matrix from exact integer products.
+  for (Eigen::Index e = 0; e < images.size(); ++e)
+    images.data()[e] = std::nearbyint(std::clamp(images.data()[e], 0.0f, 1.0f) * 255.0f) * (1.0f / 255.0f);
   auto fit = [&] {
     Pca pca(30);
     std::mt19937_64 fit_rng(4);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "features/image_checks.h"
+#include "features/integer_gram.h"
 #include "features/top_eigen.h"
 #include "nn/random.h"
 #include "nn/single_thread.h"
@@ -138,30 +139,28 @@ Eigen::MatrixXd CentredGram(const Eigen::Ref<const RowMatrixXf>& x, const Eigen:
   return out;
 }
 
-// Gram form: basis rows u^T Xc (D x P, before normalisation), a chunk of
-// pixels per work item, centred in the item's own buffer.
+// Gram form: basis rows u^T Xc (D x P, before normalisation), a block of
+// pixels per work item. Eigenvectors of the centred Gram matrix are
+// orthogonal to the vector of ones, so u^T Xc = u^T X - (u^T 1) m^T with
+// u^T 1 ~ 0: the product needs no centred copy of the images, and the
+// correction (kept, in double) is at the rounding level.
 RowMatrixXd GramBasis(const Eigen::Ref<const RowMatrixXf>& x, const Eigen::VectorXf& mean,
                       const Eigen::MatrixXd& vectors, int threads) {
   constexpr Eigen::Index kPixels = 256;
   const Eigen::Index p = x.cols();
   const Blocks cut(p, kPixels);
   const Eigen::MatrixXf u = vectors.transpose().cast<float>();  // D x N
+  const Eigen::VectorXd ones = u.cast<double>().rowwise().sum();
   RowMatrixXd basis(u.rows(), p);
-  struct Scratch {
-    Eigen::MatrixXf centred, part;
-  };
-  std::vector<Scratch> scratch(size_t(std::max(threads, 1)));
+  std::vector<Eigen::MatrixXf> parts(size_t(std::max(threads, 1)));
   ParallelFor(long(cut.count), threads, [&](long b) {
     SingleThreadedEigen single_threaded;
     const Eigen::Index c0 = cut.begin(b), cols = cut.length(b);
-    Scratch& own = scratch[size_t(omp_get_thread_num())];
-    own.centred.resize(x.rows(), cut.step);  // no-ops after a thread's first chunk
-    own.part.resize(u.rows(), cut.step);
-    auto centred = own.centred.leftCols(cols);
-    auto part = own.part.leftCols(cols);
-    centred = x.middleCols(c0, cols).rowwise() - mean.segment(c0, cols).transpose();
-    part.noalias() = u * centred;
-    basis.middleCols(c0, cols) = part.cast<double>();
+    Eigen::MatrixXf& part = parts[size_t(omp_get_thread_num())];
+    part.resize(u.rows(), cut.step);  // a no-op after a thread's first block
+    part.leftCols(cols).noalias() = u * x.middleCols(c0, cols);
+    basis.middleCols(c0, cols) =
+        part.leftCols(cols).cast<double>() - ones * mean.segment(c0, cols).cast<double>().transpose();
   });
   return basis;
 }
@@ -180,9 +179,16 @@ void Pca::Fit(const Eigen::Ref<const RowMatrixXf>& images, std::mt19937_64& rng)
   // thread count.
   const int threads = omp_get_max_threads();
   SingleThreadedEigen single_threaded;
-  mean_ = ColumnMeans(images, threads);
   const bool gram = form_ == Form::kGram || (form_ == Form::kAuto && n <= p);
-  Eigen::MatrixXd g = CentredGram(images, mean_, gram, threads);
+  // 8-bit images (what the renderer makes): the Gram from exact integer
+  // products (features/integer_gram.h); other images: in float.
+  std::vector<uint8_t> bytes;
+  const bool integer = gram && p <= kMaxGramPixels && EightBitLevels(images, &bytes, threads);
+  mean_ = integer ? ColumnMeansOfBytes(bytes.data(), int(n), int(p), threads) : ColumnMeans(images, threads);
+  Eigen::MatrixXd g = integer ? CentredGramOfBytes(bytes.data(), int(n), int(p), mean_, threads, ActiveInt16Kernel())
+                              : CentredGram(images, mean_, gram, threads);
+  bytes = std::vector<uint8_t>();
+  integer_gram_ = integer;
   const double total = g.trace();
   TopEigenOptions options = eigen_options_;
   options.threads = threads;

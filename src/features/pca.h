@@ -47,10 +47,14 @@ class Pca : public FeatureExtractor {
   const Eigen::VectorXf& mean() const { return mean_; }           // P
   const RowMatrixXf& basis() const { return basis_; }             // D x P, orthonormal rows
   const Eigen::VectorXd& explained_variance_ratio() const { return evr_; }  // D
+  // Whether the last Fit took its Gram matrix from exact integer products
+  // (8-bit images, features/integer_gram.h) rather than from floats.
+  bool used_integer_gram() const { return integer_gram_; }
 
  private:
   int components_;
   Form form_ = Form::kAuto;
+  bool integer_gram_ = false;
   TopEigenOptions eigen_options_;
   Eigen::VectorXf mean_;
   RowMatrixXf basis_;

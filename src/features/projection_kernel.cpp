@@ -175,6 +175,12 @@ void ProjectQuantized(const QuantizedBasis& q, const uint8_t* images, int n, flo
   ProjectQuantized(q, images, n, features, ActiveInt16Kernel());
 }
 
+void Int16Sums(const int16::PackedBasis& basis, const uint8_t* images, int n, int32_t* sums, Int16Kernel kernel) {
+  const KernelEntry* e = Find(kernel);
+  GT_CHECK(e != nullptr && Int16KernelSupported(kernel));
+  if (n > 0) e->fn(basis, images, n, sums);
+}
+
 void ProjectQuantized(const QuantizedBasis& q, const uint8_t* images, int n, float* features, Int16Kernel kernel) {
   const KernelEntry* e = Find(kernel);
   GT_CHECK(e != nullptr && Int16KernelSupported(kernel));

@@ -53,4 +53,9 @@ QuantizedBasis QuantizeBasis(const Eigen::Ref<const Eigen::Matrix<float, Eigen::
 void ProjectQuantized(const QuantizedBasis& q, const uint8_t* images, int n, float* features);
 void ProjectQuantized(const QuantizedBasis& q, const uint8_t* images, int n, float* features, Int16Kernel kernel);
 
+// The kernels' raw sums (features/projection_kernel_isa.h) with a given,
+// supported kernel: for each of n images and each packed component e,
+// sums[i * groups * kProjectionGroup + e] = sum_j w_e,j p_i,j modulo 2^32.
+void Int16Sums(const int16::PackedBasis& basis, const uint8_t* images, int n, int32_t* sums, Int16Kernel kernel);
+
 }  // namespace grasptune

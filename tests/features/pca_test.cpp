@@ -28,10 +28,11 @@ Eigen::MatrixXd ReferenceBasis(const RowMatrixXf& x, int d, Eigen::VectorXd* evr
   return svd.matrixV().leftCols(d).transpose();
 }
 
-void ExpectMatchesReference(const RowMatrixXf& x, int d) {
+void ExpectMatchesReference(const RowMatrixXf& x, int d, bool integer_gram = false) {
   Pca pca(d);
   std::mt19937_64 rng(1);
   pca.Fit(x, rng);
+  EXPECT_EQ(pca.used_integer_gram(), integer_gram);
   Eigen::VectorXd evr;
   Eigen::MatrixXd ref = ReferenceBasis(x, d, &evr);
   Eigen::MatrixXd basis = pca.basis().cast<double>();
@@ -43,6 +44,10 @@ void ExpectMatchesReference(const RowMatrixXf& x, int d) {
 
 TEST(Pca, MatchesSvdWithFewImages) {  // N < P: Gram matrix path
   ExpectMatchesReference(testing::LowRankImages(60, 300, 6, 0.05, 1), 5);
+}
+
+TEST(Pca, MatchesSvdWithFewEightBitImages) {  // N < P, 8-bit: the integer Gram matrix
+  ExpectMatchesReference(testing::EightBit(testing::LowRankImages(60, 300, 6, 0.05, 1)), 5, true);
 }
 
 TEST(Pca, MatchesSvdWithManyImages) {  // N > P: covariance path
@@ -75,12 +80,20 @@ TEST(Pca, SubspaceIterationMatchesTheFullSolver) {
   Eigen::MatrixXd s = q * lambda.asDiagonal() * q.transpose();
   TopEigenOptions o;
   o.full_decomposition_limit = 10;  // force the iterative path
-  TopEigen it = TopEigenpairs(s, d, rng, o);
-  EXPECT_GT(it.iterations, 0);
-  for (int k = 0; k < d; ++k) {
-    EXPECT_NEAR(it.values[k], lambda[k], 1e-9);
-    EXPECT_GT(std::abs(it.vectors.col(k).dot(q.col(k))), 1 - 1e-7);
+  // Float products first (the default), or double throughout: the same
+  // accuracy, as the last iterations are in double either way.
+  for (double float_until : {1e-5, 0.0}) {
+    o.float_until = float_until;
+    TopEigen it = TopEigenpairs(s, d, rng, o);
+    EXPECT_GT(it.iterations, 0);
+    EXPECT_TRUE(it.converged);
+    for (int k = 0; k < d; ++k) {
+      EXPECT_NEAR(it.values[k], lambda[k], 1e-9) << float_until;
+      EXPECT_GT(std::abs(it.vectors.col(k).dot(q.col(k))), 1 - 1e-7) << float_until;
+    }
   }
+  o.float_until = -1;
+  EXPECT_THROW(TopEigenpairs(s, d, rng, o), Error);
 }
 
 // A symmetric matrix whose eigenvalues after the first few are tightly
@@ -189,8 +202,9 @@ TEST(Pca, SameBytesWhateverTheThreadCount) {
 // the basis into several 256-pixel column blocks and S into several 128-row
 // blocks, and the subspace iteration is forced, so each of those loops is
 // really shared among the threads.
-void ExpectSameBytesForThreadCounts(int n, int p, Pca::Form form) {
+void ExpectSameBytesForThreadCounts(int n, int p, Pca::Form form, bool eight_bit = false) {
   RowMatrixXf x = testing::LowRankImages(n, p, 12, 0.05, 21);
+  if (eight_bit) x = testing::EightBit(x);
   TopEigenOptions o;
   o.full_decomposition_limit = 50;
   const int saved = omp_get_max_threads();
@@ -220,6 +234,10 @@ void ExpectSameBytesForThreadCounts(int n, int p, Pca::Form form) {
 
 TEST(Pca, GramFitIsTheSameBytesWithOneTwoAndThreeThreads) {
   ExpectSameBytesForThreadCounts(600, 1100, Pca::Form::kGram);
+}
+
+TEST(Pca, EightBitGramFitIsTheSameBytesWithOneTwoAndThreeThreads) {
+  ExpectSameBytesForThreadCounts(600, 1100, Pca::Form::kGram, true);
 }
 
 TEST(Pca, CovarianceFitIsTheSameBytesWithOneTwoAndThreeThreads) {

@@ -1,6 +1,7 @@
 #pragma once
 // Image sets with known low-rank structure for the feature tests.
 #include <Eigen/Dense>
+#include <algorithm>
 #include <random>
 
 #include "features/feature_extractor.h"
@@ -24,6 +25,14 @@ inline RowMatrixXf LowRankImages(int n, int p, int rank, double noise, unsigned 
     x.row(i) = img.transpose().cast<float>();
   }
   return x;
+}
+
+// x rounded to 8-bit levels k * (1 / 255), k = 0..255 (as images made from
+// bytes are).
+inline RowMatrixXf EightBit(const RowMatrixXf& x) {
+  return x.unaryExpr([](float v) {
+    return float(int(std::min(std::max(v, 0.0f), 1.0f) * 255.0f + 0.5f)) * (1.0f / 255.0f);
+  });
 }
 
 // Largest principal angle (degrees) between the row spaces of a and b.
