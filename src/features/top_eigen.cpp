@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <limits>
 #include <type_traits>
 
 #include "nn/random.h"
@@ -69,6 +70,7 @@ TopEigen TopEigenpairs(const Eigen::MatrixXd& s, int count, std::mt19937_64& rng
   // The float phase: S rounded to float, until the residual is below
   // float_until (float products carry about 7 digits); then double.
   bool in_float = options.float_until > 0;
+  double float_residual = std::numeric_limits<double>::infinity();
   Eigen::MatrixXf s_float;
   if (in_float) s_float = s.cast<float>();
   auto times = [&](const Eigen::MatrixXd& from, Eigen::MatrixXd& to) {
@@ -94,10 +96,14 @@ TopEigen TopEigenpairs(const Eigen::MatrixXd& s, int count, std::mt19937_64& rng
     const double worst = residual.colwise().norm().maxCoeff(), scale = std::max(theta[0], 1e-300);
     out.residual = worst / scale;
     if (in_float) {
-      if (worst <= options.float_until * scale) {
+      // To double once float_until is reached, or as soon as the residual
+      // stops falling fast (float's rounding floor, which depends on the
+      // matrix, may lie above float_until).
+      if (worst <= options.float_until * scale || !(worst < 0.5 * float_residual)) {
         in_float = false;
         s_float = Eigen::MatrixXf();
       }
+      float_residual = worst;
     } else if (worst <= options.tolerance * scale) {
       out.converged = true;
       break;

@@ -29,7 +29,8 @@ struct TopEigenOptions {
   int max_iterations = 300;
   double tolerance = 1e-9;  // residual ||S v - l v|| relative to the largest l
   // Products with S in float (twice as fast) until the residual is below
-  // this, then in double to the tolerance (0: double throughout).
+  // this or stops halving per iteration, then in double to the tolerance
+  // (0: double throughout).
   double float_until = 1e-5;
   // Threads for the products with S (0: omp_get_max_threads()). S is cut in
   // fixed row blocks, each multiplied by one thread, so the result does not

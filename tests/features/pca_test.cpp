@@ -81,12 +81,17 @@ TEST(Pca, SubspaceIterationMatchesTheFullSolver) {
   TopEigenOptions o;
   o.full_decomposition_limit = 10;  // force the iterative path
   // Float products first (the default), or double throughout: the same
-  // accuracy, as the last iterations are in double either way.
-  for (double float_until : {1e-5, 0.0}) {
+  // accuracy, as the last iterations are in double either way. A float_until
+  // below float's rounding floor: the float phase ends when the residual
+  // stops falling, not after max_iterations.
+  int iterations_double = 0;
+  for (double float_until : {0.0, 1e-5, 1e-14}) {
     o.float_until = float_until;
     TopEigen it = TopEigenpairs(s, d, rng, o);
     EXPECT_GT(it.iterations, 0);
-    EXPECT_TRUE(it.converged);
+    EXPECT_TRUE(it.converged) << float_until;
+    if (float_until == 0) iterations_double = it.iterations;
+    EXPECT_LE(it.iterations, iterations_double + 5) << float_until;
     for (int k = 0; k < d; ++k) {
       EXPECT_NEAR(it.values[k], lambda[k], 1e-9) << float_until;
       EXPECT_GT(std::abs(it.vectors.col(k).dot(q.col(k))), 1 - 1e-7) << float_until;
