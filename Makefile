@@ -13,7 +13,7 @@ OUT ?= out
 FUZZ_SECONDS ?= 60
 # The tests that run threads (generator, bank training, estimation, PCA, the
 # networks' blocked losses).
-TSAN_TESTS ?= Generator|Bank|Estimate|Thread|Parallel|Concurrent|Pca|Hog|BlockedLoss
+TSAN_TESTS ?= Generator|Bank|Estimate|Thread|Parallel|Concurrent|Pca|Hog|BlockedLoss|IntegerGram|ImageChecks
 
 # The CI's sanitizer run: the readers of untrusted input (data sets, models,
 # PNG, glTF, grasp tables) and the stages they feed, under ASan + UBSan; the
