@@ -5,7 +5,6 @@
 // in the context ("projection_kernel") and in each line's label.
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -126,7 +125,7 @@ void BM_Estimate_ProjectOnly(benchmark::State& state) {
 BENCHMARK(BM_Estimate_ProjectOnly)->Args({1, 1})->Args({1024, 1})->Args({1024, 2})->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // The modules alone, one thread, on the features of random images, grouped
-// as the bank groups them (ModuleGroup): the rest of BM_Estimate_Batched's
+// as the bank groups them (ModuleGroups): the rest of BM_Estimate_Batched's
 // cost after BM_Estimate_ProjectOnly's.
 void BM_Estimate_ModulesOnly(benchmark::State& state) {
   const ModuleBank& bank = Bank();
@@ -135,21 +134,12 @@ void BM_Estimate_ModulesOnly(benchmark::State& state) {
   const RowMatrixF x = bank.Features(images.data(), kImages, 1);
   std::vector<CompiledModule> compiled;
   for (const Module& m : bank.modules()) compiled.emplace_back(m);
-  std::vector<ModuleGroup> groups;
-  std::vector<int> first;
-  for (size_t j = 0; j < compiled.size(); j += ModuleGroup::kMaxModules) {
-    std::vector<const CompiledModule*> run;
-    for (size_t k = j; k < std::min(compiled.size(), j + ModuleGroup::kMaxModules); ++k) run.push_back(&compiled[k]);
-    groups.emplace_back(run);
-    first.push_back(int(j));
-  }
+  const ModuleGroups groups(compiled);
   const int m = bank.num_modules();
   RowMatrixF poses(kImages, m * kNumAngles), errors(kImages, m);
   GroupScratch s;
   for (auto _ : state) {
-    for (size_t g = 0; g < groups.size(); ++g)
-      groups[g].Evaluate(x.data(), kImages, poses.data() + first[g] * kNumAngles, m * kNumAngles,
-                         errors.data() + first[g], m, s);
+    groups.Evaluate(x.data(), kImages, poses.data(), errors.data(), s);
     benchmark::DoNotOptimize(errors.data());
   }
   state.counters["us_per_image"] = benchmark::Counter(double(state.iterations()) * kImages * 1e-6,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "bank/lanes.h"
 #include "nn/mdn_core.h"
 #include "util/error.h"
 
@@ -47,17 +48,16 @@ void DenseRow(const float* __restrict in, int in_dim, const RowMatrixF& w, const
   }
 }
 
-// tanh of n floats, every element through the same code (Eigen's tanh of a
-// full 8-float array; the tail zero-padded), so an element's bits do not
-// depend on its position in the batch.
+// tanh of n floats, every element through the same code (lanes::Tanh8, as
+// ModuleGroup; the tail zero-padded), so an element's bits do not depend on
+// its position in the batch.
 void TanhRow(float* v, int n) {
-  using Packet = Eigen::Array<float, 8, 1>;
-  for (int i = 0; i < n; i += 8) {
-    const int len = std::min(8, n - i);
-    Packet p = Packet::Zero();
-    std::memcpy(p.data(), v + i, sizeof(float) * size_t(len));
-    const Packet q = p.tanh();
-    std::memcpy(v + i, q.data(), sizeof(float) * size_t(len));
+  for (int i = 0; i < n; i += lanes::kLanes) {
+    const int len = std::min(lanes::kLanes, n - i);
+    float p[lanes::kLanes] = {};
+    std::memcpy(p, v + i, sizeof(float) * size_t(len));
+    lanes::Tanh8(p);
+    std::memcpy(v + i, p, sizeof(float) * size_t(len));
   }
 }
 

@@ -56,24 +56,14 @@ ModuleBank::~ModuleBank() = default;
 
 void ModuleBank::Compile() {
   projector_ = ImageProjector(*extractor_);
-  compiled_.clear();
+  std::vector<CompiledModule> compiled;
   for (const auto& m : modules_) {
-    compiled_.emplace_back(m);
-    if (compiled_.back().dims() != extractor_->output_dim())
-      Fail("module {} expects {} features, the extractor gives {}", m.key.Label(), compiled_.back().dims(),
+    compiled.emplace_back(m);
+    if (compiled.back().dims() != extractor_->output_dim())
+      Fail("module {} expects {} features, the extractor gives {}", m.key.Label(), compiled.back().dims(),
            extractor_->output_dim());
   }
-  groups_.clear();
-  group_first_.clear();
-  for (size_t j = 0; j < compiled_.size();) {
-    std::vector<const CompiledModule*> run{&compiled_[j]};
-    while (j + run.size() < compiled_.size() && int(run.size()) < ModuleGroup::kMaxModules &&
-           ModuleGroup::SameShape(compiled_[j], compiled_[j + run.size()]))
-      run.push_back(&compiled_[j + run.size()]);
-    group_first_.push_back(int(j));
-    groups_.emplace_back(run);
-    j += run.size();
-  }
+  groups_ = ModuleGroups(compiled);
 }
 
 int ModuleBank::FindModule(const ModuleKey& key) const {
@@ -102,7 +92,7 @@ Estimates ModuleBank::Estimate(const uint8_t* images, size_t n, const EstimateOp
 void ModuleBank::EstimateInto(const uint8_t* images, size_t n, const EstimateOptions& options, Estimates* out) const {
   std::string why;
   if (!options.IsValid(&why)) Fail("estimate: {}", why);
-  if (compiled_.empty()) Fail("estimate: the module bank is empty (train or load a model first)");
+  if (groups_.empty()) Fail("estimate: the module bank is empty (train or load a model first)");
   const int m = num_modules(), d = projector_.dims();
   out->angles.resize(n, kNumAngles);
   out->selected.resize(n);
@@ -127,10 +117,7 @@ void ModuleBank::EstimateBlock(const uint8_t* images, int n, const EstimateOptio
   projector_.Project(images, n, x, s.pixels);
   s.candidates.resize(n, m * kNumAngles);
   float* err = out->errors.data() + row0 * m;
-  for (size_t g = 0; g < groups_.size(); ++g) {
-    const int j = group_first_[g];
-    groups_[g].Evaluate(x, n, s.candidates.data() + j * kNumAngles, int(s.candidates.cols()), err + j, m, s.group);
-  }
+  groups_.Evaluate(x, n, s.candidates.data(), err, s.group);
   for (int i = 0; i < n; ++i) {
     const float* e = err + size_t(i) * m;
     const int best = int(std::min_element(e, e + m) - e);  // first minimum on ties

@@ -75,11 +75,7 @@ class ModuleBank {
   std::vector<Module> modules_;
   nlohmann::json info_;
   ImageProjector projector_;
-  std::vector<CompiledModule> compiled_;
-  // compiled_ in runs of up to 8 of one shape, in module order: group g
-  // holds modules group_first_[g] .. + groups_[g].size() - 1.
-  std::vector<ModuleGroup> groups_;
-  std::vector<int> group_first_;
+  ModuleGroups groups_;  // the modules compiled for estimation
 };
 
 }  // namespace grasptune

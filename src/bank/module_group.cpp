@@ -11,30 +11,39 @@ namespace {
 constexpr int L8 = lanes::kLanes;
 static_assert(ModuleGroup::kMaxModules == L8);
 
-// One matrix (or row vector) of every module, interleaved by lane.
-template <class Get>
-std::vector<float> Interleave(const std::vector<const CompiledModule*>& ms, Get get) {
-  const auto& first = get(*ms[0]);
-  const size_t count = size_t(first.size());
+// The module of lane j (lanes past the modules repeat module 0).
+const CompiledModule& LaneModule(const std::vector<const CompiledModule*>& ms, int j) {
+  return *ms[j < int(ms.size()) ? j : 0];
+}
+
+}  // namespace
+
+// One matrix (or row vector) of every lane's module, interleaved by lane.
+template <class Matrix>
+std::vector<float> ModuleGroup::Interleave(const std::vector<const CompiledModule*>& ms,
+                                           Matrix CompiledModule::*member) {
+  const size_t count = size_t((ms[0]->*member).size());
   std::vector<float> out(count * L8);
   for (int j = 0; j < L8; ++j) {
-    const auto& m = get(*ms[j < int(ms.size()) ? j : 0]);
-    for (size_t e = 0; e < count; ++e) out[e * L8 + j] = m.data()[e];
+    const float* m = (LaneModule(ms, j).*member).data();
+    for (size_t e = 0; e < count; ++e) out[e * L8 + j] = m[e];
   }
   return out;
 }
 
-// One matrix of every lane's module, one after the other (lanes past the
-// modules repeat module 0).
-template <class Get>
-std::vector<float> Concatenate(const std::vector<const CompiledModule*>& ms, Get get) {
+// One matrix of every lane's module, one after the other.
+template <class Matrix>
+std::vector<float> ModuleGroup::Concatenate(const std::vector<const CompiledModule*>& ms,
+                                            Matrix CompiledModule::*member) {
   std::vector<float> out;
   for (int j = 0; j < L8; ++j) {
-    const auto& a = get(*ms[j < int(ms.size()) ? j : 0]);
+    const auto& a = LaneModule(ms, j).*member;
     out.insert(out.end(), a.data(), a.data() + a.size());
   }
   return out;
 }
+
+namespace {
 
 // For each of S samples s: out_s[o] = b_s[o] + sum_k in_s,k * w[k][o] for
 // outputs o0 .. o0 + NO - 1, k ascending, S x NO accumulators in registers.
@@ -148,21 +157,21 @@ ModuleGroup::ModuleGroup(const std::vector<const CompiledModule*>& ms) {
   forward_hidden_ = m0.forward_hidden_;
   skip_ = m0.skip_.size() > 0;
   clamp_ = m0.pose_min_.size() > 0;
-  w1_ = Interleave(ms, [](const CompiledModule& m) -> auto& { return m.w1_; });
-  b1_ = Interleave(ms, [](const CompiledModule& m) -> auto& { return m.b1_; });
-  wl_ = Interleave(ms, [](const CompiledModule& m) -> auto& { return m.wl_; });
-  bl_ = Interleave(ms, [](const CompiledModule& m) -> auto& { return m.bl_; });
-  wm_ = Concatenate(ms, [](const CompiledModule& m) -> auto& { return m.wm_; });
-  bm_ = Concatenate(ms, [](const CompiledModule& m) -> auto& { return m.bm_; });
-  if (skip_) skip_w_ = Interleave(ms, [](const CompiledModule& m) -> auto& { return m.skip_; });
+  w1_ = Interleave(ms, &CompiledModule::w1_);
+  b1_ = Interleave(ms, &CompiledModule::b1_);
+  wl_ = Interleave(ms, &CompiledModule::wl_);
+  bl_ = Interleave(ms, &CompiledModule::bl_);
+  wm_ = Concatenate(ms, &CompiledModule::wm_);
+  bm_ = Concatenate(ms, &CompiledModule::bm_);
+  if (skip_) skip_w_ = Interleave(ms, &CompiledModule::skip_);
   if (clamp_) {
-    pose_min_ = Interleave(ms, [](const CompiledModule& m) -> auto& { return m.pose_min_; });
-    pose_max_ = Interleave(ms, [](const CompiledModule& m) -> auto& { return m.pose_max_; });
+    pose_min_ = Interleave(ms, &CompiledModule::pose_min_);
+    pose_max_ = Interleave(ms, &CompiledModule::pose_max_);
   }
-  f1_ = Interleave(ms, [](const CompiledModule& m) -> auto& { return m.f1_; });
-  c1_ = Interleave(ms, [](const CompiledModule& m) -> auto& { return m.c1_; });
-  f2_ = Interleave(ms, [](const CompiledModule& m) -> auto& { return m.f2_; });
-  c2_ = Interleave(ms, [](const CompiledModule& m) -> auto& { return m.c2_; });
+  f1_ = Interleave(ms, &CompiledModule::f1_);
+  c1_ = Interleave(ms, &CompiledModule::c1_);
+  f2_ = Interleave(ms, &CompiledModule::f2_);
+  c2_ = Interleave(ms, &CompiledModule::c2_);
 }
 
 template <class L, int S>
@@ -274,6 +283,25 @@ void ModuleGroup::Evaluate(const float* features, int n, float* poses, int pose_
 void ModuleGroup::EvaluatePortable(const float* features, int n, float* poses, int pose_stride, float* errors,
                                    int error_stride, GroupScratch& s) const {
   Run<lanes::PortableLanes>(features, n, poses, pose_stride, errors, error_stride, s);
+}
+
+ModuleGroups::ModuleGroups(const std::vector<CompiledModule>& modules) : modules_(int(modules.size())) {
+  for (size_t j = 0; j < modules.size();) {
+    std::vector<const CompiledModule*> run{&modules[j]};
+    while (j + run.size() < modules.size() && int(run.size()) < ModuleGroup::kMaxModules &&
+           ModuleGroup::SameShape(modules[j], modules[j + run.size()]))
+      run.push_back(&modules[j + run.size()]);
+    first_.push_back(int(j));
+    groups_.emplace_back(run);
+    j += run.size();
+  }
+}
+
+void ModuleGroups::Evaluate(const float* features, int n, float* poses, float* errors, GroupScratch& s) const {
+  for (size_t g = 0; g < groups_.size(); ++g) {
+    const int j = first_[g];
+    groups_[g].Evaluate(features, n, poses + j * kNumAngles, modules_ * kNumAngles, errors + j, modules_, s);
+  }
 }
 
 }  // namespace grasptune

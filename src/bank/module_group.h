@@ -44,6 +44,10 @@ class ModuleGroup {
  private:
   template <class Lanes, int S>
   void Step(const float* features, int i, float* poses, int pose_stride, GroupScratch& s) const;
+  template <class Matrix>
+  static std::vector<float> Interleave(const std::vector<const CompiledModule*>& ms, Matrix CompiledModule::*member);
+  template <class Matrix>
+  static std::vector<float> Concatenate(const std::vector<const CompiledModule*>& ms, Matrix CompiledModule::*member);
   template <class Lanes>
   void Run(const float* features, int n, float* poses, int pose_stride, float* errors, int error_stride,
            GroupScratch& s) const;
@@ -57,6 +61,25 @@ class ModuleGroup {
   // The candidate's layers, module after module, each as CompiledModule
   // holds it: wm (H x 16 K), bm (16 K), skip (D x 16), pose_min, pose_max (16).
   std::vector<float> wm_, bm_, skip_w_, pose_min_, pose_max_;
+};
+
+// A bank's modules as groups: runs of up to kMaxModules of one shape, in
+// module order.
+class ModuleGroups {
+ public:
+  ModuleGroups() = default;
+  explicit ModuleGroups(const std::vector<CompiledModule>& modules);
+  int num_modules() const { return modules_; }
+  bool empty() const { return modules_ == 0; }
+  // Every module's candidates and errors for n samples: module j's candidate
+  // for sample i at poses + i * 16 M + j * 16 (M = num_modules()), its error
+  // at errors + i * M + j.
+  void Evaluate(const float* features, int n, float* poses, float* errors, GroupScratch& s) const;
+
+ private:
+  std::vector<ModuleGroup> groups_;
+  std::vector<int> first_;  // group g holds modules first_[g] .. + size() - 1
+  int modules_ = 0;
 };
 
 }  // namespace grasptune

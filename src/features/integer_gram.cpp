@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "features/projection_kernel.h"
@@ -33,16 +34,20 @@ int EightBitRow(const float* __restrict row, Eigen::Index p, uint8_t* __restrict
 bool EightBitLevels(const Eigen::Ref<const RowMatrixXf>& images, std::vector<uint8_t>* bytes, int threads) {
   constexpr Eigen::Index kRows = 32;
   const Eigen::Index n = images.rows(), p = images.cols();
+  if (n == 0) return true;
+  // Float images usually fail on their first row: find out before the n x p
+  // bytes are allocated, then stop every block at the first row that fails.
+  std::vector<uint8_t> first(static_cast<size_t>(p));
+  if (!EightBitRow(images.row(0).data(), p, first.data())) return false;
   bytes->resize(size_t(n * p));
-  const long blocks = long((n + kRows - 1) / kRows);
-  std::vector<uint8_t> ok(size_t(blocks), 1);
-  ParallelFor(blocks, threads, [&](long b) {
-    int all = 1;
-    for (Eigen::Index r = b * kRows; r < std::min(n, (b + 1) * kRows); ++r)
-      all &= EightBitRow(images.row(r).data(), p, bytes->data() + r * p);
-    ok[size_t(b)] = uint8_t(all);
+  std::atomic<bool> off_level{false};
+  ParallelFor(long((n + kRows - 1) / kRows), threads, [&](long b) {
+    for (Eigen::Index r = b * kRows; r < std::min(n, (b + 1) * kRows); ++r) {
+      if (off_level.load(std::memory_order_relaxed)) return;
+      if (!EightBitRow(images.row(r).data(), p, bytes->data() + r * p)) off_level.store(true);
+    }
   });
-  return std::find(ok.begin(), ok.end(), uint8_t(0)) == ok.end();
+  return !off_level.load();
 }
 
 Eigen::VectorXf ColumnMeansOfBytes(const uint8_t* images, int n, int pixels, int threads) {
