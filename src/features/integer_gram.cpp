@@ -103,10 +103,12 @@ Eigen::MatrixXd CentredGramOfBytes(const uint8_t* images, int n, int pixels, con
     if (own.packed.size() != packed_size || nj < kBlock) own.packed.assign(packed_size, 0);
     for (int c = 0; c < nj; ++c) {
       const uint8_t* x = images + size_t(j0 + c) * pixels;
-      const int grp = c / kProjectionGroup, comp = c % kProjectionGroup;
-      for (int q = 0; q < pixels; ++q)
-        own.packed[((size_t(grp) * chunks + q / kProjectionChunk) * kProjectionGroup + comp) * kProjectionChunk +
-                   q % kProjectionChunk] = x[q];
+      int16_t* to = own.packed.data() + (size_t(c / kProjectionGroup) * chunks * kProjectionGroup + c % kProjectionGroup) *
+                                            kProjectionChunk;
+      for (int k = 0; k < chunks; ++k, to += kProjectionGroup * kProjectionChunk) {
+        const int lanes = std::min(kProjectionChunk, pixels - k * kProjectionChunk);
+        for (int l = 0; l < lanes; ++l) to[l] = x[k * kProjectionChunk + l];
+      }
     }
     own.sums.resize(size_t(rows) * kBlock);
     const int16::PackedBasis view{own.packed.data(), pixels, chunks, kGroups};

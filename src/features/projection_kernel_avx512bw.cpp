@@ -6,6 +6,8 @@
 #if defined(__x86_64__)
 #include <immintrin.h>
 
+#include <cstdlib>
+
 #include "features/projection_kernel_isa.h"
 
 #if !defined(__AVX512BW__)
@@ -26,7 +28,7 @@ struct Isa : ZmmOps {
 }  // namespace
 
 void SumsAvx512Bw(const PackedBasis& q, const uint8_t* images, int n, int32_t* sums) {
-  Run<Isa::kImages>(q, images, n, sums);
+  Sums(q, images, n, sums);
 }
 
 }  // namespace grasptune::int16

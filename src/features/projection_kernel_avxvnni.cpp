@@ -7,6 +7,8 @@
 #if defined(__x86_64__)
 #include <immintrin.h>
 
+#include <cstdlib>
+
 #include "features/projection_kernel_isa.h"
 
 #if !defined(__AVXVNNI__) || defined(__AVX512F__)
@@ -27,7 +29,7 @@ struct Isa : YmmOps {
 }  // namespace
 
 void SumsAvxVnni(const PackedBasis& q, const uint8_t* images, int n, int32_t* sums) {
-  Run<Isa::kImages>(q, images, n, sums);
+  Sums(q, images, n, sums);
 }
 
 }  // namespace grasptune::int16

@@ -19,8 +19,12 @@ using V = Isa::V;
 // Chunks [k0, k1) of I images (image i at images + i * stride) against one
 // group's kGroup components, adding to the I x kGroup vectors in `sums`. One
 // function with local accumulators, so that they live in registers.
-template <int I>
-[[gnu::noinline]] void GroupChunks(const int16_t* __restrict w, const uint8_t* __restrict images, long stride,
+// Pixels as bytes (widened here) or already widened to int16.
+inline V Load(const uint8_t* p) { return Isa::Pixels(p); }
+inline V Load(const int16_t* p) { return Isa::Weights(p); }
+
+template <int I, class Pixel>
+[[gnu::noinline]] void GroupChunks(const int16_t* __restrict w, const Pixel* __restrict images, long stride,
                                    int k0, int k1, V* __restrict sums) {
   V acc[I][kGroup];
 #pragma GCC unroll 8
@@ -32,7 +36,7 @@ template <int I>
     for (int part = 0; part < kParts; ++part) {
       V p[I];
 #pragma GCC unroll 8
-      for (int i = 0; i < I; ++i) p[i] = Isa::Pixels(images + i * stride + long(k) * kChunk + part * Isa::kLanes);
+      for (int i = 0; i < I; ++i) p[i] = Load(images + i * stride + long(k) * kChunk + part * Isa::kLanes);
       const int16_t* wk = w + long(k) * kGroup * kChunk + part * Isa::kLanes;
 #pragma GCC unroll 8
       for (int c = 0; c < kGroup; ++c) {
@@ -88,4 +92,56 @@ void Run(const PackedBasis& q, const uint8_t* images, int n, int32_t* sums) {
   for (; n >= I; n -= I, images += long(I) * q.pixels, sums += long(I) * dims) ImageBlock<I>(q, images, sums);
   if constexpr (I > 1)
     if (n > 0) Run<I - 1>(q, images, n, sums);
+}
+
+// `count` images I at a time, then the rest with fewer, over chunks [k0, k1)
+// of one group, adding to their accumulators in memory.
+template <int I>
+void AnyImages(int count, const int16_t* w, const uint8_t* images, long stride, int k0, int k1, V* acc) {
+  for (; count >= I; count -= I, images += I * stride, acc += I * kGroup) GroupChunks<I>(w, images, stride, k0, k1, acc);
+  if constexpr (I > 1)
+    if (count > 0) AnyImages<I - 1>(count, w, images, stride, k0, k1, acc);
+}
+
+// Many images (the Gram matrix of features/integer_gram.cpp): in blocks of
+// kBlockImages images, and for each group in blocks of kBlockChunks chunks of
+// pixels, so that the group's weights for one block (6 x 2048 int16, 24 kB)
+// stay in the L1 cache while every image of the block passes; in Run each
+// pass of I images streams all of a group's weights (159 kB for 13,230
+// pixels) from L2. The accumulators wait in memory between pixel blocks.
+// The same integer sums as Run: the additions are modulo 2^32.
+constexpr int kBlockImages = 32, kBlockChunks = 64;
+
+template <int I>
+void RunBlocked(const PackedBasis& q, const uint8_t* images, int n, int32_t* sums) {
+  const int full = q.pixels / kChunk, tail = q.pixels % kChunk, dims = q.groups * kGroup;
+  alignas(64) V acc[kBlockImages * kGroup];
+  alignas(64) uint8_t last[kBlockImages][kChunk];
+  for (int i0 = 0; i0 < n; i0 += kBlockImages) {
+    const int m = n - i0 < kBlockImages ? n - i0 : kBlockImages;
+    const uint8_t* block = images + long(i0) * q.pixels;
+    // The partial last chunk through a copy, as in ImageBlock.
+    if (tail)
+      for (int i = 0; i < m; ++i)
+        for (int j = 0; j < kChunk; ++j) last[i][j] = j < tail ? block[long(i) * q.pixels + full * kChunk + j] : 0;
+    for (int g = 0; g < q.groups; ++g) {
+      const int16_t* w = q.packed + long(g) * q.chunks * kGroup * kChunk;
+      for (int e = 0; e < m * kGroup; ++e) acc[e] = Isa::Zero();
+      for (int k0 = 0; k0 < full; k0 += kBlockChunks)
+        AnyImages<I>(m, w, block, q.pixels, k0, k0 + kBlockChunks < full ? k0 + kBlockChunks : full, acc);
+      if (tail) AnyImages<I>(m, w + long(full) * kGroup * kChunk, &last[0][0], kChunk, 0, 1, acc);
+      for (int i = 0; i < m; ++i)
+        for (int c = 0; c < kGroup; ++c) sums[long(i0 + i) * dims + g * kGroup + c] = Isa::Sum(acc[i * kGroup + c]);
+    }
+  }
+}
+
+// The kernel's entry: blocked for many images, else image block by image block.
+constexpr int kBlockedFrom = 16;
+
+void Sums(const PackedBasis& q, const uint8_t* images, int n, int32_t* sums) {
+  if (n >= kBlockedFrom && q.chunks > kBlockChunks)
+    RunBlocked<Isa::kImages>(q, images, n, sums);
+  else
+    Run<Isa::kImages>(q, images, n, sums);
 }

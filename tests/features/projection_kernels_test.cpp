@@ -88,6 +88,23 @@ TEST_P(Int16Kernels, SameBytesAsReferenceInAnyBatch) {
   }
 }
 
+// From 16 images on, with more than 64 chunks of pixels, the SIMD kernels
+// take their blocked path (images in blocks of 32, pixels in blocks of 64
+// chunks): whole and partial blocks of both, with and without a partial
+// last chunk.
+TEST_P(Int16Kernels, SameBytesAsReferenceForManyImages) {
+  for (const auto& [pixels, dims] : {std::pair{98 * 135, 30}, std::pair{32 * 130, 7}, std::pair{2049, 13}}) {
+    const QuantizedBasis q = RandomBasis(pixels, dims, 60 + pixels);
+    for (int n : {15, 16, 37, 70}) {
+      const std::vector<uint8_t> images = RandomImages(n, pixels, 7 + n);
+      const std::vector<float> ref = Features(q, images, Int16Kernel::kReference);
+      const std::vector<float> x = Features(q, images, GetParam());
+      ASSERT_EQ(0, std::memcmp(x.data(), ref.data(), x.size() * sizeof(float)))
+          << Int16KernelName(GetParam()) << ": " << n << " images of " << pixels << " pixels, " << dims << " dims";
+    }
+  }
+}
+
 TEST_P(Int16Kernels, SameBytesAsReferenceAtTheBound) {
   for (const auto& [pixels, dims] : {std::pair{98 * 135, 12}, std::pair{77, 7}}) {
     const QuantizedBasis q = RandomBasis(pixels, dims, 40 + dims);
