@@ -59,10 +59,32 @@ if(GRASPTUNE_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE ${GRASPTUNE_UNITY_BATCH})
 endif()
+# Code off the hot paths (the tests, the CLI's commands, the Python bindings)
+# is compiled with less optimisation: most of a cold build's time is there,
+# and the work they time runs in the libraries, at -O3. Without -ffast-math
+# the optimisation level does not change floating-point results.
+set(GRASPTUNE_GLUE_OPTIMIZATION "-O1" CACHE STRING "Optimisation flag for the tests, the CLI and the Python bindings in a Release build")
+function(grasptune_glue_code target)
+  if(CMAKE_BUILD_TYPE STREQUAL "Release" AND GRASPTUNE_GLUE_OPTIMIZATION)
+    target_compile_options(${target} PRIVATE ${GRASPTUNE_GLUE_OPTIMIZATION})
+  endif()
+endfunction()
+# Precompiled headers: the heavy headers (Eigen, fmt, nlohmann-json, the C++
+# library; GoogleTest for the tests) parsed once for all the stages'
+# libraries and once for all the tests, instead of once per unity batch (about
+# 3 s each). Like unity builds they can hide a missing include: configure
+# with -DGRASPTUNE_PCH=OFF -DGRASPTUNE_UNITY_BUILD=OFF to see one.
+option(GRASPTUNE_PCH "Precompile the heavy headers" ON)
+set(GT_PCH_HEADERS <algorithm> <cmath> <cstdint> <filesystem> <functional> <limits> <memory> <random>
+                   <string> <vector> <Eigen/Dense> <fmt/format.h> <nlohmann/json.hpp>)
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
-  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  # ccache takes a precompiled header given with -include (as CMake does)
+  # only with these sloppinesses.
+  set(gt_launcher ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+                  ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${gt_launcher})
+  set(CMAKE_C_COMPILER_LAUNCHER ${gt_launcher})
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -121,6 +143,12 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set_source_files_properties(${kernel_dir}/projection_kernel_avx512bw.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bw")
   set_source_files_properties(${kernel_dir}/projection_kernel_avx512vnni.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512vnni")
 endif()
+# The kernels include no C++ library (features/projection_kernel_isa.h): no
+# precompiled header either.
+foreach(isa avx2 avxvnni avx512bw avx512vnni)
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/features/projection_kernel_${isa}.cpp PROPERTIES
+                              SKIP_PRECOMPILE_HEADERS ON)
+endforeach()
 # The check that the CPU has the baseline, built below it and linked into every
 # executable (an object, so that its constructor is never left out).
 add_library(gt_cpu_check OBJECT src/cpu_baseline_check.cpp)
@@ -138,12 +166,20 @@ configure_file(src/util/version.h.in ${CMAKE_BINARY_DIR}/generated/util/version.
 # One static library per stage of the data flow. Sources are every .cpp in
 # src/<name>/; tests are every tests/<name>/*_test.cpp, built into test_<name>.
 function(grasptune_module name)
-  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  cmake_parse_arguments(M "GLUE" "" "DEPS" ${ARGN})
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
   if(srcs)
     add_library(gt_${name} STATIC ${srcs})
     target_include_directories(gt_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
     target_link_libraries(gt_${name} PUBLIC ${M_DEPS} PRIVATE grasptune_warnings)
+    # One header for every library compiled alike (gt_util makes it).
+    if(GRASPTUNE_PCH AND NOT M_GLUE)
+      if(name STREQUAL "util")
+        target_precompile_headers(gt_util PRIVATE ${GT_PCH_HEADERS})
+      else()
+        target_precompile_headers(gt_${name} REUSE_FROM gt_util)
+      endif()
+    endif()
   else()
     add_library(gt_${name} INTERFACE)
     target_include_directories(gt_${name} INTERFACE ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
@@ -152,6 +188,15 @@ function(grasptune_module name)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${name}/*_test.cpp)
   if(tests AND GRASPTUNE_TESTS)
     add_executable(test_${name} ${tests})
+    grasptune_glue_code(test_${name})
+    # One header for all the tests (test_util makes it).
+    if(GRASPTUNE_PCH)
+      if(name STREQUAL "util")
+        target_precompile_headers(test_util PRIVATE ${GT_PCH_HEADERS} <gtest/gtest.h>)
+      else()
+        target_precompile_headers(test_${name} REUSE_FROM test_util)
+      endif()
+    endif()
     target_link_libraries(test_${name} PRIVATE gt_${name} gt_cpu_check GTest::gtest GTest::gtest_main grasptune_warnings)
     target_compile_definitions(test_${name} PRIVATE
       GRASPTUNE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GRASPTUNE_BINARY_DIR="${CMAKE_BINARY_DIR}")
@@ -184,7 +229,8 @@ grasptune_module(features DEPS gt_util gt_nn)
 grasptune_module(nn DEPS gt_util)
 grasptune_module(bank DEPS gt_features gt_nn)
 grasptune_module(experiments DEPS gt_bank gt_dataset)
-grasptune_module(cli DEPS gt_experiments CLI11::CLI11)
+grasptune_module(cli GLUE DEPS gt_experiments CLI11::CLI11)
+grasptune_glue_code(gt_cli)
 
 add_executable(grasptune src/main.cpp)
 target_link_libraries(grasptune PRIVATE gt_cli gt_cpu_check grasptune_warnings)

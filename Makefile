@@ -22,6 +22,15 @@ SAN_INPUT_TARGETS = test_util test_hand test_grasp test_dataset test_nn test_ban
 SAN_INPUT_LABELS = ^(util|hand|grasp|dataset|nn|bank)$$
 SAN_INPUT_EXCLUDE = ^(PaperProtocol|Action)\.
 
+# Ninja (scripts/setup installs it) schedules the whole build at once, where
+# Make builds target by target. A build folder configured with another
+# generator is configured afresh.
+GENERATOR ?= Ninja
+comma := ,
+gt_configure = if [ -f $(1)/CMakeCache.txt ] && ! grep -qx 'CMAKE_GENERATOR:INTERNAL=$(GENERATOR)' $(1)/CMakeCache.txt; \
+  then rm -rf $(1)/CMakeCache.txt $(1)/CMakeFiles; fi; \
+  cmake -S . -B $(1) -G '$(GENERATOR)' $(2) > $(1).configure.log 2>&1 || { cat $(1).configure.log; exit 1; }
+
 .PHONY: all setup configure configure-asan build test reproduce bench clean test-sanitize test-sanitize-inputs fuzz ablation
 
 all: build
@@ -30,7 +39,7 @@ setup:
 	@bash scripts/setup
 
 configure: setup
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release > $(BUILD).configure.log 2>&1 || { cat $(BUILD).configure.log; exit 1; }
+	@$(call gt_configure,$(BUILD),-DCMAKE_BUILD_TYPE=Release)
 
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
@@ -63,7 +72,7 @@ ASAN_CTEST = UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-
 
 configure-asan:
 	@GRASPTUNE_WITH_CLANG=1 bash scripts/setup
-	@cmake -S . -B build-asan $(SAN_CMAKE) -DGRASPTUNE_SANITIZE=address,undefined > build-asan.configure.log 2>&1 || { cat build-asan.configure.log; exit 1; }
+	@$(call gt_configure,build-asan,$(SAN_CMAKE) -DGRASPTUNE_SANITIZE=address$(comma)undefined)
 
 test-sanitize-inputs: configure-asan
 	@cmake --build build-asan -j $(JOBS) --target $(SAN_INPUT_TARGETS)
@@ -72,7 +81,7 @@ test-sanitize-inputs: configure-asan
 test-sanitize: configure-asan
 	@cmake --build build-asan -j $(JOBS)
 	cd build-asan && $(ASAN_CTEST)
-	@cmake -S . -B build-tsan $(SAN_CMAKE) -DGRASPTUNE_SANITIZE=thread > build-tsan.configure.log 2>&1 || { cat build-tsan.configure.log; exit 1; }
+	@$(call gt_configure,build-tsan,$(SAN_CMAKE) -DGRASPTUNE_SANITIZE=thread)
 	@cmake --build build-tsan -j $(JOBS)
 	cd build-tsan && OMP_TOOL_LIBRARIES=$$(ls /usr/lib/llvm-*/lib/libarcher.so | tail -1) \
 	  TSAN_OPTIONS="halt_on_error=1 suppressions=$(CURDIR)/tests/tsan.supp" \
@@ -80,7 +89,7 @@ test-sanitize: configure-asan
 
 fuzz:
 	@GRASPTUNE_WITH_CLANG=1 bash scripts/setup
-	@cmake -S . -B build-fuzz $(SAN_CMAKE) -DGRASPTUNE_FUZZ=ON -DGRASPTUNE_TESTS=OFF > build-fuzz.configure.log 2>&1 || { cat build-fuzz.configure.log; exit 1; }
+	@$(call gt_configure,build-fuzz,$(SAN_CMAKE) -DGRASPTUNE_FUZZ=ON -DGRASPTUNE_TESTS=OFF)
 	@cmake --build build-fuzz -j $(JOBS) --target fuzz_archive fuzz_hdf5 fuzz_gltf fuzz_png fuzz_options fuzz_grasp_table
 	@bash scripts/fuzz build-fuzz $(FUZZ_SECONDS)
 

@@ -119,7 +119,10 @@ Dataset ReadDatasetInProcess(const fs::path& path) {
     auto have = h5::Dims(f, key, name);
     if (have != want) {
       std::string shape;
-      for (auto v : have) shape += (shape.empty() ? "" : ",") + std::to_string(v);
+      for (auto v : have) {
+        if (!shape.empty()) shape += ',';
+        shape += std::to_string(v);
+      }
       Fail("data set file '{}': dataset '{}' has shape [{}], expected [{}{}]", name, key, shape,
            n, want.size() == 2 ? ",16" : "");
     }
