@@ -268,6 +268,10 @@ foreach(lib grasptune_inference grasptune_library)
   set_target_properties(${lib} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
                         INSTALL_RPATH "$ORIGIN")
 endforeach()
+if(GRASPTUNE_PCH)
+  target_precompile_headers(grasptune_inference REUSE_FROM gt_util)
+  target_precompile_headers(grasptune_library REUSE_FROM gt_util)
+endif()
 set_target_properties(grasptune_inference PROPERTIES EXPORT_NAME inference)
 set_target_properties(grasptune_library PROPERTIES OUTPUT_NAME grasptune EXPORT_NAME grasptune)
 
