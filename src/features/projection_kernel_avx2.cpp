@@ -8,8 +8,6 @@
 #if defined(__x86_64__)
 #include <immintrin.h>
 
-#include <cstdlib>
-
 #include "features/projection_kernel_isa.h"
 
 #if !defined(__AVX2__) || defined(__AVX512F__)

@@ -5,8 +5,6 @@
 #if defined(__x86_64__)
 #include <immintrin.h>
 
-#include <cstdlib>
-
 #include "features/projection_kernel_isa.h"
 
 #if !defined(__AVX512BW__) || !defined(__AVX512VNNI__)

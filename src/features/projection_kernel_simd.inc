@@ -19,12 +19,8 @@ using V = Isa::V;
 // Chunks [k0, k1) of I images (image i at images + i * stride) against one
 // group's kGroup components, adding to the I x kGroup vectors in `sums`. One
 // function with local accumulators, so that they live in registers.
-// Pixels as bytes (widened here) or already widened to int16.
-inline V Load(const uint8_t* p) { return Isa::Pixels(p); }
-inline V Load(const int16_t* p) { return Isa::Weights(p); }
-
-template <int I, class Pixel>
-[[gnu::noinline]] void GroupChunks(const int16_t* __restrict w, const Pixel* __restrict images, long stride,
+template <int I>
+[[gnu::noinline]] void GroupChunks(const int16_t* __restrict w, const uint8_t* __restrict images, long stride,
                                    int k0, int k1, V* __restrict sums) {
   V acc[I][kGroup];
 #pragma GCC unroll 8
@@ -36,7 +32,7 @@ template <int I, class Pixel>
     for (int part = 0; part < kParts; ++part) {
       V p[I];
 #pragma GCC unroll 8
-      for (int i = 0; i < I; ++i) p[i] = Load(images + i * stride + long(k) * kChunk + part * Isa::kLanes);
+      for (int i = 0; i < I; ++i) p[i] = Isa::Pixels(images + i * stride + long(k) * kChunk + part * Isa::kLanes);
       const int16_t* wk = w + long(k) * kGroup * kChunk + part * Isa::kLanes;
 #pragma GCC unroll 8
       for (int c = 0; c < kGroup; ++c) {
