@@ -341,10 +341,16 @@ add_test(NAME cli_grasp_table
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/cli/grasp_table_test.py $<TARGET_FILE:grasptune>
                  ${CMAKE_SOURCE_DIR}/data/hand/right.glb ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-grasp-table)
 set_tests_properties(cli_grasp_table PROPERTIES TIMEOUT 300)
+# The longest tests first (CTest starts tests by decreasing COST), so that
+# none of them is left running alone at the end of `ctest -j`.
+set_tests_properties(cli_interrupt_and_reuse PROPERTIES COST 100)
+set_tests_properties(cli_grasp_table reproduce_small PROPERTIES COST 50)
 
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*_bench.cpp)
 if(bench_srcs AND GRASPTUNE_TESTS)
-  add_executable(grasptune_bench ${bench_srcs})
+  # Built by `make bench` (cmake --build build --target grasptune_bench),
+  # not by the default build that `make test` and `make reproduce` need.
+  add_executable(grasptune_bench EXCLUDE_FROM_ALL ${bench_srcs})
   target_link_libraries(grasptune_bench PRIVATE gt_experiments gt_cpu_check benchmark::benchmark_main grasptune_warnings)
   target_compile_definitions(grasptune_bench PRIVATE GRASPTUNE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()

@@ -59,6 +59,7 @@ ablation: build
 	/usr/bin/python3 scripts/ablation_table.py $(OUT)/ablation
 
 bench: build
+	@cmake --build $(BUILD) -j $(JOBS) --target grasptune_bench
 	./$(BUILD)/grasptune_bench
 
 # clang + LLVM's OpenMP for the sanitizer builds: its Archer tool tells

@@ -4,9 +4,9 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 
-namespace grasptune {
+#include "cli/run_cli.h"
 
-int RunCli(int argc, char** argv);
+namespace grasptune {
 
 // Each Add*Command adds a subcommand; its callback runs the command and throws
 // grasptune::Error on bad input (RunCli prints it and returns 1).
