@@ -60,36 +60,6 @@ template <int I>
     for (int c = 0; c < kGroup; ++c) sums[i * kGroup + c] = acc[i][c];
 }
 
-// I images x every group.
-template <int I>
-void ImageBlock(const PackedBasis& q, const uint8_t* images, int32_t* sums) {
-  const int full = q.pixels / kChunk, tail = q.pixels % kChunk, dims = q.groups * kGroup;
-  // The last, partial chunk goes through a copy: the bytes past the last
-  // image may not be readable. Its padding meets zero weights.
-  alignas(64) uint8_t last[I][kChunk];
-  if (tail)
-    for (int i = 0; i < I; ++i)
-      for (int j = 0; j < kChunk; ++j) last[i][j] = j < tail ? images[long(i) * q.pixels + full * kChunk + j] : 0;
-  for (int g = 0; g < q.groups; ++g) {
-    const int16_t* w = q.packed + long(g) * q.chunks * kGroup * kChunk;
-    alignas(64) V s[I * kGroup];
-    for (auto& v : s) v = Isa::Zero();
-    GroupChunks<I>(w, images, q.pixels, 0, full, s);
-    if (tail) GroupChunks<I>(w + long(full) * kGroup * kChunk, &last[0][0], kChunk, 0, 1, s);
-    for (int i = 0; i < I; ++i)
-      for (int c = 0; c < kGroup; ++c) sums[long(i) * dims + g * kGroup + c] = Isa::Sum(s[i * kGroup + c]);
-  }
-}
-
-// Blocks of I images, then the rest with smaller blocks.
-template <int I>
-void Run(const PackedBasis& q, const uint8_t* images, int n, int32_t* sums) {
-  const int dims = q.groups * kGroup;
-  for (; n >= I; n -= I, images += long(I) * q.pixels, sums += long(I) * dims) ImageBlock<I>(q, images, sums);
-  if constexpr (I > 1)
-    if (n > 0) Run<I - 1>(q, images, n, sums);
-}
-
 // `count` images I at a time, then the rest with fewer, over chunks [k0, k1)
 // of one group, adding to their accumulators in memory.
 template <int I>
@@ -99,32 +69,34 @@ void AnyImages(int count, const int16_t* w, const uint8_t* images, long stride, 
     if (count > 0) AnyImages<I - 1>(count, w, images, stride, k0, k1, acc);
 }
 
-// Many images (the Gram matrix of features/integer_gram.cpp): in blocks of
-// kBlockImages images, and for each group in blocks of kBlockChunks chunks of
-// pixels, so that the group's weights for one block (6 x 2048 int16, 24 kB)
-// stay in the L1 cache while every image of the block passes; in Run each
+// Images in blocks of kBlockImages, and for each group chunks of pixels in
+// blocks of `block_chunks`. With many images (the Gram matrix of
+// features/integer_gram.cpp) blocks of kBlockChunks chunks keep the group's
+// weights for one block (6 x 2048 int16, 24 kB) in the L1 cache while every
+// image of the block passes; unblocked (block_chunks = all of them), each
 // pass of I images streams all of a group's weights (159 kB for 13,230
 // pixels) from L2. The accumulators wait in memory between pixel blocks.
-// The same integer sums as Run: the additions are modulo 2^32.
+// Every addition is modulo 2^32, so the sums do not depend on the blocking.
 constexpr int kBlockImages = 32, kBlockChunks = 64;
 
 template <int I>
-void RunBlocked(const PackedBasis& q, const uint8_t* images, int n, int32_t* sums) {
+void RunBlocked(const PackedBasis& q, const uint8_t* images, int n, int32_t* sums, int block_chunks) {
   const int full = q.pixels / kChunk, tail = q.pixels % kChunk, dims = q.groups * kGroup;
   alignas(64) V acc[kBlockImages * kGroup];
   alignas(64) uint8_t last[kBlockImages][kChunk];
   for (int i0 = 0; i0 < n; i0 += kBlockImages) {
     const int m = n - i0 < kBlockImages ? n - i0 : kBlockImages;
     const uint8_t* block = images + long(i0) * q.pixels;
-    // The partial last chunk through a copy, as in ImageBlock.
+    // The last, partial chunk goes through a copy: the bytes past the last
+    // image may not be readable. Its padding meets zero weights.
     if (tail)
       for (int i = 0; i < m; ++i)
         for (int j = 0; j < kChunk; ++j) last[i][j] = j < tail ? block[long(i) * q.pixels + full * kChunk + j] : 0;
     for (int g = 0; g < q.groups; ++g) {
       const int16_t* w = q.packed + long(g) * q.chunks * kGroup * kChunk;
       for (int e = 0; e < m * kGroup; ++e) acc[e] = Isa::Zero();
-      for (int k0 = 0; k0 < full; k0 += kBlockChunks)
-        AnyImages<I>(m, w, block, q.pixels, k0, k0 + kBlockChunks < full ? k0 + kBlockChunks : full, acc);
+      for (int k0 = 0; k0 < full; k0 += block_chunks)
+        AnyImages<I>(m, w, block, q.pixels, k0, k0 + block_chunks < full ? k0 + block_chunks : full, acc);
       if (tail) AnyImages<I>(m, w + long(full) * kGroup * kChunk, &last[0][0], kChunk, 0, 1, acc);
       for (int i = 0; i < m; ++i)
         for (int c = 0; c < kGroup; ++c) sums[long(i0 + i) * dims + g * kGroup + c] = Isa::Sum(acc[i * kGroup + c]);
@@ -132,12 +104,10 @@ void RunBlocked(const PackedBasis& q, const uint8_t* images, int n, int32_t* sum
   }
 }
 
-// The kernel's entry: blocked for many images, else image block by image block.
+// The kernel's entry: pixel blocks for many images only (for a few, no
+// weights are reused to pay for them).
 constexpr int kBlockedFrom = 16;
 
 void Sums(const PackedBasis& q, const uint8_t* images, int n, int32_t* sums) {
-  if (n >= kBlockedFrom && q.chunks > kBlockChunks)
-    RunBlocked<Isa::kImages>(q, images, n, sums);
-  else
-    Run<Isa::kImages>(q, images, n, sums);
+  RunBlocked<Isa::kImages>(q, images, n, sums, n >= kBlockedFrom ? kBlockChunks : q.chunks);
 }
