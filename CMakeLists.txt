@@ -172,8 +172,11 @@ function(grasptune_module name)
     add_library(gt_${name} STATIC ${srcs})
     target_include_directories(gt_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
     target_link_libraries(gt_${name} PUBLIC ${M_DEPS} PRIVATE grasptune_warnings)
-    # One header for every library compiled alike (gt_util makes it).
-    if(GRASPTUNE_PCH AND NOT M_GLUE)
+    # GLUE: off the hot paths, compiled as glue code (above); the others
+    # share one precompiled header (gt_util makes it).
+    if(M_GLUE)
+      grasptune_glue_code(gt_${name})
+    elseif(GRASPTUNE_PCH)
       if(name STREQUAL "util")
         target_precompile_headers(gt_util PRIVATE ${GT_PCH_HEADERS})
       else()
@@ -230,7 +233,6 @@ grasptune_module(nn DEPS gt_util)
 grasptune_module(bank DEPS gt_features gt_nn)
 grasptune_module(experiments DEPS gt_bank gt_dataset)
 grasptune_module(cli GLUE DEPS gt_experiments CLI11::CLI11)
-grasptune_glue_code(gt_cli)
 
 add_executable(grasptune src/main.cpp)
 target_link_libraries(grasptune PRIVATE gt_cli gt_cpu_check grasptune_warnings)
