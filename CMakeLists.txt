@@ -64,15 +64,40 @@ endif()
 # and the work they time runs in the libraries, at -O3. Without -ffast-math
 # the optimisation level does not change floating-point results.
 set(GRASPTUNE_GLUE_OPTIMIZATION "-O1" CACHE STRING "Optimisation flag for the tests, the CLI and the Python bindings in a Release build")
+# The glue code shares one precompiled header of its own (below): the first
+# glue target made (test_util, or gt_cli without tests) makes it, with
+# GoogleTest in it when the tests are built, and the others reuse it. A
+# precompiled header serves only compiles with its flags and the definitions
+# its headers read: every glue object is position independent code (-fPIC,
+# also in the test programs, which links into a PIE all the same) and sees
+# GoogleTest's definitions.
 function(grasptune_glue_code target)
   if(CMAKE_BUILD_TYPE STREQUAL "Release" AND GRASPTUNE_GLUE_OPTIMIZATION)
     target_compile_options(${target} PRIVATE ${GRASPTUNE_GLUE_OPTIMIZATION})
   endif()
+  if(GRASPTUNE_PCH)
+    target_compile_options(${target} PRIVATE -fPIC)
+    if(GRASPTUNE_TESTS)
+      target_compile_definitions(${target} PRIVATE $<TARGET_PROPERTY:GTest::gtest,INTERFACE_COMPILE_DEFINITIONS>)
+      target_compile_options(${target} PRIVATE $<TARGET_PROPERTY:GTest::gtest,INTERFACE_COMPILE_OPTIONS>)
+    endif()
+    get_property(maker GLOBAL PROPERTY GT_GLUE_PCH_TARGET)
+    if(maker)
+      target_precompile_headers(${target} REUSE_FROM ${maker})
+    else()
+      set(headers ${GT_PCH_HEADERS})
+      if(GRASPTUNE_TESTS)
+        list(APPEND headers <gtest/gtest.h>)
+      endif()
+      target_precompile_headers(${target} PRIVATE ${headers})
+      set_property(GLOBAL PROPERTY GT_GLUE_PCH_TARGET ${target})
+    endif()
+  endif()
 endfunction()
 # Precompiled headers: the heavy headers (Eigen, fmt, nlohmann-json, the C++
 # library; GoogleTest for the tests) parsed once for all the stages'
-# libraries and once for all the tests, instead of once per unity batch (about
-# 3 s each). Like unity builds they can hide a missing include: configure
+# libraries and once for all the glue code (the tests, the CLI, the Python
+# module), instead of once per unity batch (3 to 10 s each). Like unity builds they can hide a missing include: configure
 # with -DGRASPTUNE_PCH=OFF -DGRASPTUNE_UNITY_BUILD=OFF to see one.
 option(GRASPTUNE_PCH "Precompile the heavy headers" ON)
 set(GT_PCH_HEADERS <algorithm> <cmath> <cstdint> <filesystem> <functional> <limits> <memory> <random>
@@ -162,6 +187,9 @@ if(GRASPTUNE_NATIVE)
 endif()
 
 configure_file(src/util/version.h.in ${CMAKE_BINARY_DIR}/generated/util/version.h @ONLY)
+# The source tree's path for the tests that read its files (a header, not a
+# definition on the command line, so that the glue code's compiles all agree).
+configure_file(tests/test_paths.h.in ${CMAKE_BINARY_DIR}/generated/test_paths.h @ONLY)
 
 # One static library per stage of the data flow. Sources are every .cpp in
 # src/<name>/; tests are every tests/<name>/*_test.cpp, built into test_<name>.
@@ -192,17 +220,7 @@ function(grasptune_module name)
   if(tests AND GRASPTUNE_TESTS)
     add_executable(test_${name} ${tests})
     grasptune_glue_code(test_${name})
-    # One header for all the tests (test_util makes it).
-    if(GRASPTUNE_PCH)
-      if(name STREQUAL "util")
-        target_precompile_headers(test_util PRIVATE ${GT_PCH_HEADERS} <gtest/gtest.h>)
-      else()
-        target_precompile_headers(test_${name} REUSE_FROM test_util)
-      endif()
-    endif()
     target_link_libraries(test_${name} PRIVATE gt_${name} gt_cpu_check GTest::gtest GTest::gtest_main grasptune_warnings)
-    target_compile_definitions(test_${name} PRIVATE
-      GRASPTUNE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GRASPTUNE_BINARY_DIR="${CMAKE_BINARY_DIR}")
     gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60
       PROPERTIES ENVIRONMENT "GRASPTUNE_HAND=${CMAKE_SOURCE_DIR}/data/hand/right.glb" LABELS ${name})
   endif()
@@ -354,7 +372,6 @@ if(bench_srcs AND GRASPTUNE_TESTS)
   # not by the default build that `make test` and `make reproduce` need.
   add_executable(grasptune_bench EXCLUDE_FROM_ALL ${bench_srcs})
   target_link_libraries(grasptune_bench PRIVATE gt_experiments gt_cpu_check benchmark::benchmark_main grasptune_warnings)
-  target_compile_definitions(grasptune_bench PRIVATE GRASPTUNE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 
 if(GRASPTUNE_FUZZ)

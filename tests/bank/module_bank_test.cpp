@@ -9,6 +9,7 @@
 #include "features/pca.h"
 #include "synthetic_bank.h"
 #include "util/error.h"
+#include "test_paths.h"
 
 namespace grasptune {
 namespace {

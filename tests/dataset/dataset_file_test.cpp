@@ -10,6 +10,7 @@
 #include "dataset/dataset.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "test_paths.h"
 
 namespace grasptune {
 namespace {

@@ -9,6 +9,7 @@
 #include "dataset/generator.h"
 #include "grasp/grasp_table_json.h"
 #include "util/error.h"
+#include "test_paths.h"
 
 namespace grasptune {
 namespace {

@@ -11,6 +11,7 @@
 #include "grasp/grasp_table_json.h"
 #include "util/error.h"
 #include "../hand/hand_test_util.h"
+#include "test_paths.h"
 
 namespace grasptune {
 namespace {

@@ -13,6 +13,7 @@
 #include "render/renderer.h"
 #include "util/error.h"
 #include "../hand/hand_test_util.h"
+#include "test_paths.h"
 
 namespace grasptune {
 namespace {
