@@ -10,15 +10,11 @@
 #include "nn/random.h"
 #include "nn/single_thread.h"
 #include "util/error.h"
+#include "util/linalg.h"
 #include "util/parallel.h"
 
 namespace grasptune {
 namespace {
-
-Eigen::MatrixXd Orthonormalize(const Eigen::MatrixXd& a) {
-  Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
-  return qr.householderQ() * Eigen::MatrixXd::Identity(a.rows(), a.cols());
-}
 
 // z = s q with s cut in fixed blocks of rows, one block per work item on one
 // thread: every entry of z has the same arithmetic whatever the thread count.
@@ -81,7 +77,7 @@ TopEigen TopEigenpairs(const Eigen::MatrixXd& s, int count, std::mt19937_64& rng
   };
   Eigen::MatrixXd z(m, b);
   times(q, z);
-  q = Orthonormalize(z);
+  q = OrthonormalColumns(z);
   out.converged = false;
   for (int it = 1; it <= options.max_iterations; ++it) {
     times(q, z);
@@ -108,7 +104,7 @@ TopEigen TopEigenpairs(const Eigen::MatrixXd& s, int count, std::mt19937_64& rng
       out.converged = true;
       break;
     }
-    q = Orthonormalize(z);
+    q = OrthonormalColumns(z);
   }
   return out;
 }

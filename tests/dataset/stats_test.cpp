@@ -2,13 +2,13 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/QR>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <random>
 
 #include "util/error.h"
+#include "util/linalg.h"
 
 namespace grasptune {
 namespace {
@@ -62,7 +62,7 @@ TEST(LeadingVarianceShare, RotationInvariant) {
   for (int i = 0; i < 50; ++i)
     for (int j = 0; j < 16; ++j) x(i, j) = g(rng) * (j < 2 ? 10 : 1);
   Eigen::MatrixXd q = Eigen::MatrixXd::NullaryExpr(16, 16, [&] { return g(rng); });
-  q = Eigen::HouseholderQR<Eigen::MatrixXd>(q).householderQ();
+  q = OrthonormalColumns(q);
   EXPECT_NEAR(LeadingVarianceShare(x, 2), LeadingVarianceShare(x * q, 2), 1e-9);
   EXPECT_GT(LeadingVarianceShare(x, 2), 0.8);
 }

@@ -14,6 +14,7 @@
 #include "features/top_eigen.h"
 #include "synthetic_images.h"
 #include "util/error.h"
+#include "util/linalg.h"
 
 namespace grasptune {
 namespace {
@@ -73,8 +74,7 @@ TEST(Pca, SubspaceIterationMatchesTheFullSolver) {
   const int m = 300, d = 8;
   Eigen::MatrixXd a(m, m);
   for (Eigen::Index i = 0; i < a.size(); ++i) a.data()[i] = Normal(rng);
-  Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
-  Eigen::MatrixXd q = qr.householderQ();
+  const Eigen::MatrixXd q = OrthonormalColumns(a);
   Eigen::VectorXd lambda(m);
   for (int i = 0; i < m; ++i) lambda[i] = std::pow(0.9, i);
   Eigen::MatrixXd s = q * lambda.asDiagonal() * q.transpose();
@@ -106,8 +106,7 @@ TEST(Pca, SubspaceIterationMatchesTheFullSolver) {
 Eigen::MatrixXd ClusteredSpectrum(int m, std::mt19937_64& rng) {
   Eigen::MatrixXd a(m, m);
   for (Eigen::Index i = 0; i < a.size(); ++i) a.data()[i] = Normal(rng);
-  Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
-  Eigen::MatrixXd q = qr.householderQ();
+  const Eigen::MatrixXd q = OrthonormalColumns(a);
   Eigen::VectorXd lambda(m);
   for (int i = 0; i < m; ++i) lambda[i] = 1.0 - 1e-3 * i / m;
   return q * lambda.asDiagonal() * q.transpose();
@@ -129,8 +128,7 @@ TEST(Pca, SubspaceIterationReportsNonConvergence) {
   for (int i = 0; i < 200; ++i) lambda[i] = std::pow(0.5, i);
   Eigen::MatrixXd a(200, 200);
   for (Eigen::Index i = 0; i < a.size(); ++i) a.data()[i] = Normal(rng);
-  Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
-  Eigen::MatrixXd q = qr.householderQ();
+  const Eigen::MatrixXd q = OrthonormalColumns(a);
   TopEigen good = TopEigenpairs(q * lambda.asDiagonal() * q.transpose(), 5, rng, o);
   EXPECT_TRUE(good.converged);
   EXPECT_LE(good.residual, o.tolerance);

@@ -6,6 +6,7 @@
 
 #include "features/feature_extractor.h"
 #include "nn/random.h"
+#include "util/linalg.h"
 
 namespace grasptune::testing {
 
@@ -15,8 +16,7 @@ inline RowMatrixXf LowRankImages(int n, int p, int rank, double noise, unsigned 
   std::mt19937_64 rng(seed);
   Eigen::MatrixXd v(p, rank);
   for (Eigen::Index i = 0; i < v.size(); ++i) v.data()[i] = Normal(rng);
-  Eigen::HouseholderQR<Eigen::MatrixXd> qr(v);
-  v = qr.householderQ() * Eigen::MatrixXd::Identity(p, rank);
+  v = OrthonormalColumns(v);
   RowMatrixXf x(n, p);
   for (int i = 0; i < n; ++i) {
     Eigen::VectorXd img = Eigen::VectorXd::Constant(p, 0.5);
@@ -37,11 +37,8 @@ inline RowMatrixXf EightBit(const RowMatrixXf& x) {
 
 // Largest principal angle (degrees) between the row spaces of a and b.
 inline double LargestPrincipalAngleDeg(const Eigen::MatrixXd& a_rows, const Eigen::MatrixXd& b_rows) {
-  auto orth = [](const Eigen::MatrixXd& m) {
-    Eigen::HouseholderQR<Eigen::MatrixXd> qr(m.transpose());
-    return Eigen::MatrixXd(qr.householderQ() * Eigen::MatrixXd::Identity(m.cols(), m.rows()));
-  };
-  Eigen::MatrixXd qa = orth(a_rows), qb = orth(b_rows);
+  const Eigen::MatrixXd qa = OrthonormalColumns(a_rows.transpose());
+  const Eigen::MatrixXd qb = OrthonormalColumns(b_rows.transpose());
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(qa.transpose() * qb);
   const double smallest = std::min(1.0, svd.singularValues().minCoeff());
   return std::acos(smallest) * 180.0 / M_PI;

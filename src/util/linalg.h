@@ -1,0 +1,13 @@
+#pragma once
+// Dense linear algebra wanted by more than one stage and by the tests,
+// compiled once here: each of Eigen's decompositions takes seconds to
+// instantiate in every unit that names it.
+#include <Eigen/Core>
+
+namespace grasptune {
+
+// Q of the thin Householder QR decomposition of a (m x n, m >= n): m x n with
+// orthonormal columns that span the columns of a when a has full column rank.
+Eigen::MatrixXd OrthonormalColumns(const Eigen::MatrixXd& a);
+
+}  // namespace grasptune
