@@ -1,6 +1,5 @@
 #include "features/top_eigen.h"
 
-#include <Eigen/Dense>
 #include <omp.h>
 
 #include <algorithm>
@@ -50,10 +49,10 @@ TopEigen TopEigenpairs(const Eigen::MatrixXd& s, int count, std::mt19937_64& rng
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   SingleThreadedEigen single_threaded;  // only SymmetricTimes shares work, in fixed blocks
   if (m <= options.full_decomposition_limit) {
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(s);
-    if (es.info() != Eigen::Success) Fail("eigen-decomposition did not converge ({}x{} matrix)", m, m);
-    out.values = es.eigenvalues().tail(count).reverse();
-    out.vectors = es.eigenvectors().rightCols(count).rowwise().reverse();
+    const SymmetricEigen es = SymmetricEigenpairs(s);
+    if (!es.converged) Fail("eigen-decomposition did not converge ({}x{} matrix)", m, m);
+    out.values = es.values.tail(count).reverse();
+    out.vectors = es.vectors.rightCols(count).rowwise().reverse();
     return out;
   }
   if (options.max_iterations < 1 || options.oversampling < 0 || !(options.tolerance > 0) ||
@@ -82,9 +81,9 @@ TopEigen TopEigenpairs(const Eigen::MatrixXd& s, int count, std::mt19937_64& rng
   for (int it = 1; it <= options.max_iterations; ++it) {
     times(q, z);
     Eigen::MatrixXd small = q.transpose() * z;
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (small + small.transpose()));
-    Eigen::MatrixXd v = es.eigenvectors().rightCols(count).rowwise().reverse();
-    Eigen::VectorXd theta = es.eigenvalues().tail(count).reverse();
+    const SymmetricEigen es = SymmetricEigenpairs(0.5 * (small + small.transpose()));
+    Eigen::MatrixXd v = es.vectors.rightCols(count).rowwise().reverse();
+    Eigen::VectorXd theta = es.values.tail(count).reverse();
     out.vectors = q * v;
     out.values = theta;
     out.iterations = it;

@@ -1,5 +1,6 @@
 #include "util/linalg.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 
 namespace grasptune {
@@ -7,6 +8,15 @@ namespace grasptune {
 Eigen::MatrixXd OrthonormalColumns(const Eigen::MatrixXd& a) {
   Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
   return qr.householderQ() * Eigen::MatrixXd::Identity(a.rows(), a.cols());
+}
+
+SymmetricEigen SymmetricEigenpairs(const Eigen::MatrixXd& s) {
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(s);
+  SymmetricEigen out;
+  out.converged = es.info() == Eigen::Success;
+  out.values = es.eigenvalues();
+  out.vectors = es.eigenvectors();
+  return out;
 }
 
 }  // namespace grasptune

@@ -10,4 +10,14 @@ namespace grasptune {
 // orthonormal columns that span the columns of a when a has full column rank.
 Eigen::MatrixXd OrthonormalColumns(const Eigen::MatrixXd& a);
 
+// Every eigenpair of the symmetric matrix s (Eigen's dense solver:
+// tridiagonalisation, then implicit symmetric QR; only the lower triangle is
+// read). values ascending, vectors the matching orthonormal columns.
+struct SymmetricEigen {
+  Eigen::VectorXd values;
+  Eigen::MatrixXd vectors;
+  bool converged = true;  // false: the QR iteration hit its limit, the pairs are unusable
+};
+SymmetricEigen SymmetricEigenpairs(const Eigen::MatrixXd& s);
+
 }  // namespace grasptune

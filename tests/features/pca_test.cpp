@@ -19,14 +19,26 @@
 namespace grasptune {
 namespace {
 
-// Reference PCA: the SVD of the centred data in double.
+// Reference PCA, by the route the fit does not take: every eigenpair of the
+// larger of the centred data's Gram matrix X X' and covariance X'X (the fit
+// decomposes the smaller, or the one its test forces, which is always the
+// smaller here), in double, with the dense solver rather than the subspace
+// iteration. From the Gram matrix the basis is X'u / sqrt(lambda).
 Eigen::MatrixXd ReferenceBasis(const RowMatrixXf& x, int d, Eigen::VectorXd* evr) {
   Eigen::MatrixXd xd = x.cast<double>();
   xd.rowwise() -= xd.colwise().mean();
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(xd, Eigen::ComputeThinV);
-  Eigen::VectorXd s2 = svd.singularValues().array().square();
-  *evr = s2.head(d) / s2.sum();
-  return svd.matrixV().leftCols(d).transpose();
+  const bool gram = xd.rows() > xd.cols();
+  const SymmetricEigen e = SymmetricEigenpairs(gram ? Eigen::MatrixXd(xd * xd.transpose())
+                                                    : Eigen::MatrixXd(xd.transpose() * xd));
+  EXPECT_TRUE(e.converged);
+  const Eigen::VectorXd lambda = e.values.reverse().cwiseMax(0.0);
+  *evr = lambda.head(d) / lambda.sum();
+  Eigen::MatrixXd v = e.vectors.rightCols(d).rowwise().reverse();
+  if (gram) {
+    v = xd.transpose() * v;
+    v.colwise().normalize();
+  }
+  return v.transpose();
 }
 
 void ExpectMatchesReference(const RowMatrixXf& x, int d, bool integer_gram = false) {
@@ -158,7 +170,7 @@ TEST(Pca, FitFailsWhenTheEigenvectorsDoNotConverge) {
 
 TEST(Pca, GramAndCovarianceFormsAgree) {
   // The same images through both matrices (N x N and P x P) give the same
-  // basis and ratios, each matching the SVD reference; for N < P and N > P.
+  // basis and ratios, each matching the reference; for N < P and N > P.
   for (auto [n, p] : {std::pair{60, 90}, std::pair{150, 70}}) {
     RowMatrixXf x = testing::LowRankImages(n, p, 6, 0.05, 11);
     Eigen::VectorXd evr_ref;

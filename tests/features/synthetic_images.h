@@ -1,6 +1,7 @@
 #pragma once
 // Image sets with known low-rank structure for the feature tests.
-#include <Eigen/Dense>
+#include <Eigen/Core>
+#include <cmath>
 #include <algorithm>
 #include <random>
 
@@ -39,8 +40,11 @@ inline RowMatrixXf EightBit(const RowMatrixXf& x) {
 inline double LargestPrincipalAngleDeg(const Eigen::MatrixXd& a_rows, const Eigen::MatrixXd& b_rows) {
   const Eigen::MatrixXd qa = OrthonormalColumns(a_rows.transpose());
   const Eigen::MatrixXd qb = OrthonormalColumns(b_rows.transpose());
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(qa.transpose() * qb);
-  const double smallest = std::min(1.0, svd.singularValues().minCoeff());
+  // The cosines of the principal angles are the singular values of qa'qb:
+  // the square roots of the eigenvalues of (qa'qb)'(qa'qb).
+  const Eigen::MatrixXd c = qa.transpose() * qb;
+  const double smallest_squared = SymmetricEigenpairs(c.transpose() * c).values.minCoeff();
+  const double smallest = std::sqrt(std::clamp(smallest_squared, 0.0, 1.0));
   return std::acos(smallest) * 180.0 / M_PI;
 }
 
