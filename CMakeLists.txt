@@ -101,8 +101,9 @@ endfunction()
 # Precompiled headers: the heavy headers (Eigen, fmt, nlohmann-json, the C++
 # library; GoogleTest for the tests) parsed once for all the stages'
 # libraries and once for all the glue code (the tests, the CLI, the Python
-# module), instead of once per unity batch (3 to 10 s each). Like unity builds they can hide a missing include: configure
-# with -DGRASPTUNE_PCH=OFF -DGRASPTUNE_UNITY_BUILD=OFF to see one.
+# module), instead of once per unity batch (3 to 10 s each). Like unity
+# builds they can hide a missing include: configure with
+# -DGRASPTUNE_PCH=OFF -DGRASPTUNE_UNITY_BUILD=OFF to see one.
 option(GRASPTUNE_PCH "Precompile the heavy headers" ON)
 set(GT_PCH_HEADERS <algorithm> <cmath> <cstdint> <filesystem> <functional> <limits> <memory> <random>
                    <string> <vector> <Eigen/Dense> <fmt/format.h> <nlohmann/json.hpp>)
