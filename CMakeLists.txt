@@ -74,12 +74,16 @@ set(GRASPTUNE_GLUE_OPTIMIZATION "-O1" CACHE STRING "Optimisation flag for the te
 # precompiled header serves only compiles with its flags and the definitions
 # its headers read: every glue object is position independent code (-fPIC,
 # also in the test programs, which links into a PIE all the same) and sees
-# GoogleTest's definitions.
+# GoogleTest's definitions. NO_PCH: a target compiled with other visibility
+# (the Python module: pybind11's -fvisibility=hidden) takes none, as the
+# header's declarations would keep the default visibility (clang refuses
+# such a header; GCC takes it and exports what it should hide).
 function(grasptune_glue_code target)
+  cmake_parse_arguments(G "NO_PCH" "" "" ${ARGN})
   if(CMAKE_BUILD_TYPE STREQUAL "Release" AND GRASPTUNE_GLUE_OPTIMIZATION)
     target_compile_options(${target} PRIVATE ${GRASPTUNE_GLUE_OPTIMIZATION})
   endif()
-  if(GRASPTUNE_PCH)
+  if(GRASPTUNE_PCH AND NOT G_NO_PCH)
     target_compile_options(${target} PRIVATE -fPIC)
     if(GRASPTUNE_TESTS)
       target_compile_definitions(${target} PRIVATE $<TARGET_PROPERTY:GTest::gtest,INTERFACE_COMPILE_DEFINITIONS>)

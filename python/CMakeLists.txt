@@ -18,7 +18,7 @@ set(GT_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
 file(GLOB py_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # NO_EXTRAS: no link-time optimisation (a slow link for nothing measurable here).
 pybind11_add_module(grasptune_python NO_EXTRAS ${py_srcs})
-grasptune_glue_code(grasptune_python)
+grasptune_glue_code(grasptune_python NO_PCH)
 set_target_properties(grasptune_python PROPERTIES OUTPUT_NAME grasptune LIBRARY_OUTPUT_DIRECTORY ${GT_PYTHON_DIR})
 target_link_libraries(grasptune_python PRIVATE gt_experiments gt_cpu_check grasptune_warnings)
 add_custom_command(TARGET grasptune_python POST_BUILD
