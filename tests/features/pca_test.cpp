@@ -19,11 +19,13 @@
 namespace grasptune {
 namespace {
 
-// Reference PCA, by the route the fit does not take: every eigenpair of the
-// larger of the centred data's Gram matrix X X' and covariance X'X (the fit
-// decomposes the smaller, or the one its test forces, which is always the
-// smaller here), in double, with the dense solver rather than the subspace
-// iteration. From the Gram matrix the basis is X'u / sqrt(lambda).
+// Reference PCA: every eigenpair of the larger of the centred data's Gram
+// matrix X X' and covariance X'X, in double, with the dense solver rather
+// than the subspace iteration. A default fit (and the thread-count tests'
+// forced forms) decomposes the smaller, so the reference takes the other
+// route; where a test fits both forms, it shares one form's matrix but not
+// its precision (double data instead of float or integer products). From
+// the Gram matrix the basis is X'u / sqrt(lambda).
 Eigen::MatrixXd ReferenceBasis(const RowMatrixXf& x, int d, Eigen::VectorXd* evr) {
   Eigen::MatrixXd xd = x.cast<double>();
   xd.rowwise() -= xd.colwise().mean();
