@@ -111,8 +111,21 @@ endfunction()
 option(GRASPTUNE_PCH "Precompile the heavy headers" ON)
 set(GT_PCH_HEADERS <algorithm> <cmath> <cstdint> <filesystem> <functional> <limits> <memory> <random>
                    <string> <vector> <Eigen/Dense> <fmt/format.h> <nlohmann/json.hpp>)
-find_program(CCACHE_PROGRAM ccache)
-if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+# The compiler cache, off by default with precompiled headers: the header
+# holds its build folder's absolute paths, so no other clone or folder ever
+# hits the cache, and the misses cost a fresh clone's make test about 15 s
+# (preprocessing and storing every object). Without precompiled headers it
+# is on when ccache is installed.
+if(GRASPTUNE_PCH)
+  set(gt_ccache_default OFF)
+else()
+  set(gt_ccache_default ON)
+endif()
+option(GRASPTUNE_CCACHE "Compile through ccache when it is installed" ${gt_ccache_default})
+if(GRASPTUNE_CCACHE)
+  find_program(CCACHE_PROGRAM ccache)
+endif()
+if(GRASPTUNE_CCACHE AND CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   # ccache takes a precompiled header given with -include (as CMake does)
   # only with these sloppinesses.
   set(gt_launcher ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
