@@ -11,17 +11,18 @@ namespace {
 constexpr int L8 = lanes::kLanes;
 static_assert(ModuleGroup::kMaxModules == L8);
 
-// The module of lane j (lanes past the modules repeat module 0).
-const CompiledModule& LaneModule(const std::vector<const CompiledModule*>& ms, int j) {
+}  // namespace
+
+// The module of a lane: module lane % width_, module 0 past the modules.
+const CompiledModule& ModuleGroup::LaneModule(const std::vector<const CompiledModule*>& ms, int lane) const {
+  const int j = lane % width_;
   return *ms[j < int(ms.size()) ? j : 0];
 }
-
-}  // namespace
 
 // One matrix (or row vector) of every lane's module, interleaved by lane.
 template <class Matrix>
 std::vector<float> ModuleGroup::Interleave(const std::vector<const CompiledModule*>& ms,
-                                           Matrix CompiledModule::*member) {
+                                           Matrix CompiledModule::*member) const {
   const size_t count = size_t((ms[0]->*member).size());
   std::vector<float> out(count * L8);
   for (int j = 0; j < L8; ++j) {
@@ -34,7 +35,7 @@ std::vector<float> ModuleGroup::Interleave(const std::vector<const CompiledModul
 // One matrix of every lane's module, one after the other.
 template <class Matrix>
 std::vector<float> ModuleGroup::Concatenate(const std::vector<const CompiledModule*>& ms,
-                                            Matrix CompiledModule::*member) {
+                                            Matrix CompiledModule::*member) const {
   std::vector<float> out;
   for (int j = 0; j < L8; ++j) {
     const auto& a = LaneModule(ms, j).*member;
@@ -116,23 +117,28 @@ void TanhLanes(float* v, int count) {
 // Samples whose reconstruction errors are summed together.
 constexpr int kErrorBatch = 4;
 
-// errors[i * stride + j] = sum_d (x_i,d - y_i,d,j)^2, d ascending from +0,
-// one fused multiply-add per term, for n <= kErrorBatch samples at once.
-template <class L>
-void ErrorChains(const float* x, const float* y, int n, int dims, int modules, float* errors, int stride) {
+// For n <= kErrorBatch passes at once, lane j of pass i:
+// e_i,j = sum_d (x_i,d,j - y_i,d,j)^2, d ascending from +0, one fused
+// multiply-add per term. x is pass i's features, a scalar broadcast to every
+// lane at x[i * dims + d] (kShared) or lane vectors at x[(i * dims + d) * 8].
+// Each pass's errors go to `store(i, lane errors)`.
+template <class L, bool kShared, class Store>
+void ErrorChains(const float* x, const float* y, int n, int dims, Store store) {
   using V = typename L::V;
   V e[kErrorBatch];
   for (int i = 0; i < kErrorBatch; ++i) e[i] = L::Broadcast(0.0f);
   for (int d = 0; d < dims; ++d)
     for (int i = 0; i < kErrorBatch; ++i)
       if (i < n) {
-        const V r = L::Sub(L::Broadcast(x[size_t(i) * dims + d]), L::Load(y + (size_t(i) * dims + d) * L8));
+        const size_t at = size_t(i) * dims + d;
+        const V xd = kShared ? L::Broadcast(x[at]) : L::Load(x + at * L8);
+        const V r = L::Sub(xd, L::Load(y + at * L8));
         e[i] = L::Fma(r, r, e[i]);
       }
   for (int i = 0; i < n; ++i) {
     alignas(32) float err[L8];
     L::Store(err, e[i]);
-    for (int j = 0; j < modules; ++j) errors[size_t(i) * stride + j] = err[j];
+    store(i, err);
   }
 }
 
@@ -151,6 +157,7 @@ ModuleGroup::ModuleGroup(const std::vector<const CompiledModule*>& ms) {
     if (!SameShape(*ms[0], *m)) Fail("module group: modules of different shapes cannot share a group");
   const CompiledModule& m0 = *ms[0];
   size_ = int(ms.size());
+  while (width_ / 2 >= size_) width_ /= 2;
   dims_ = m0.dims_;
   hidden_ = m0.hidden_;
   kernels_ = m0.kernels_;
@@ -174,17 +181,29 @@ ModuleGroup::ModuleGroup(const std::vector<const CompiledModule*>& ms) {
   c2_ = Interleave(ms, &CompiledModule::c2_);
 }
 
-template <class L, int S>
-void ModuleGroup::Step(const float* features, int i, float* poses, int pose_stride, GroupScratch& s) const {
+template <class L, int S, bool kPacked>
+void ModuleGroup::Step(const float* features, int n, int i, float* poses, int pose_stride, GroupScratch& s) const {
   using V = typename L::V;
   using I = typename L::I;
   constexpr int A = kNumAngles;
   static_assert(A % 8 == 0);
   const int means = kernels_ * A;  // columns of wm_
+  const int per_pass = samples_per_pass();
   const float *x[S], *b1[S], *bl[S], *c1[S], *c2[S];
   float *h[S], *lg[S], *t[S], *tm[S], *fh[S], *y[S];
   for (int k = 0; k < S; ++k) {
-    x[k] = features + size_t(i + k) * dims_;
+    if constexpr (kPacked) {
+      // Lane j reads sample j / w of the pass (a sample past the last one
+      // repeats it; its results are not stored).
+      float* xl = s.lane_features.data() + size_t((i + k) % kErrorBatch) * dims_ * L8;
+      for (int j = 0; j < L8; ++j) {
+        const float* xs = features + size_t(std::min((i + k) * per_pass + j / width_, n - 1)) * dims_;
+        for (int d = 0; d < dims_; ++d) xl[d * L8 + j] = xs[d];
+      }
+      x[k] = xl;
+    } else {
+      x[k] = features + size_t(i + k) * dims_;
+    }
     b1[k] = b1_.data();
     bl[k] = bl_.data();
     c1[k] = c1_.data();
@@ -198,7 +217,7 @@ void ModuleGroup::Step(const float* features, int i, float* poses, int pose_stri
   }
   // Inverse model: hidden layer, mixing logits, the most probable kernel
   // (the first of the largest logits, as MostProbableKernel).
-  Dense<L, true, S>(x, dims_, w1_.data(), hidden_, b1, h);
+  Dense<L, !kPacked, S>(x, dims_, w1_.data(), hidden_, b1, h);
   for (int k = 0; k < S; ++k) TanhLanes<L>(h[k], hidden_);
   Dense<L, false, S>(h, hidden_, wl_.data(), kernels_, bl, lg);
   alignas(32) int32_t best_kernel[S][L8];
@@ -231,7 +250,7 @@ void ModuleGroup::Step(const float* features, int i, float* poses, int pose_stri
     }
     for (int a0 = 0; a0 < A; a0 += 8) L::Transpose(tm[k] + a0, A, t[k] + a0 * L8, L8);
   }
-  if (skip_) Dense<L, true, S>(x, dims_, skip_w_.data(), A, t, t);
+  if (skip_) Dense<L, !kPacked, S>(x, dims_, skip_w_.data(), A, t, t);
   for (int k = 0; k < S; ++k) {
     if (clamp_)
       for (int a = 0; a < A; ++a)
@@ -239,7 +258,16 @@ void ModuleGroup::Step(const float* features, int i, float* poses, int pose_stri
                                          L::Load(pose_max_.data() + a * L8)));
     if (skip_ || clamp_)
       for (int a0 = 0; a0 < A; a0 += 8) L::Transpose(t[k] + a0 * L8, L8, tm[k] + a0, A);
-    std::copy(tm[k], tm[k] + size_t(size_) * A, poses + size_t(i + k) * pose_stride);
+    if constexpr (kPacked) {
+      for (int p = 0; p < per_pass; ++p) {
+        const int sample = (i + k) * per_pass + p;
+        if (sample < n)
+          std::copy(tm[k] + size_t(p) * width_ * A, tm[k] + (size_t(p) * width_ + size_) * A,
+                    poses + size_t(sample) * pose_stride);
+      }
+    } else {
+      std::copy(tm[k], tm[k] + size_t(size_) * A, poses + size_t(i + k) * pose_stride);
+    }
   }
   // Forward model; its output waits in `expected` for the error chains.
   Dense<L, false, S>(t, A, f1_.data(), forward_hidden_, c1, fh);
@@ -247,10 +275,13 @@ void ModuleGroup::Step(const float* features, int i, float* poses, int pose_stri
   Dense<L, false, S>(fh, forward_hidden_, f2_.data(), dims_, c2, y);
 }
 
-template <class L>
+template <class L, bool kPacked>
 void ModuleGroup::Run(const float* features, int n, float* poses, int pose_stride, float* errors, int error_stride,
                       GroupScratch& s) const {
-  constexpr int kPair = 2;  // samples side by side in every layer (7% faster than one)
+  constexpr int kPair = 2;  // passes side by side in every layer (7% faster than one)
+  const int per_pass = samples_per_pass();
+  const int passes = kPacked ? (n + per_pass - 1) / per_pass : n;
+  if constexpr (kPacked) s.lane_features.resize(size_t(kErrorBatch) * dims_ * L8);
   s.hidden.resize(size_t(kPair) * hidden_ * L8);
   s.logits.resize(size_t(kPair) * kernels_ * L8);
   s.poses.resize(size_t(kPair) * kNumAngles * L8);
@@ -258,31 +289,52 @@ void ModuleGroup::Run(const float* features, int n, float* poses, int pose_strid
   s.forward_hidden.resize(size_t(kPair) * forward_hidden_ * L8);
   s.expected.resize(size_t(kErrorBatch) * dims_ * L8);
   static_assert(kErrorBatch % kPair == 0);
-  for (int i = 0; i < n;) {
-    const int step = i + kPair <= n ? kPair : 1;
+  for (int i = 0; i < passes;) {
+    const int step = i + kPair <= passes ? kPair : 1;
     if (step == kPair)
-      Step<L, kPair>(features, i, poses, pose_stride, s);
+      Step<L, kPair, kPacked>(features, n, i, poses, pose_stride, s);
     else
-      Step<L, 1>(features, i, poses, pose_stride, s);
+      Step<L, 1, kPacked>(features, n, i, poses, pose_stride, s);
     i += step;
-    // The errors are one chain of dependent multiply-adds per sample (d
-    // ascending, as the reference): kErrorBatch samples' chains side by side.
-    if (i % kErrorBatch == 0 || i == n) {
+    // The errors are one chain of dependent multiply-adds per lane (d
+    // ascending, as the reference): kErrorBatch passes' chains side by side.
+    if (i % kErrorBatch == 0 || i == passes) {
       const int i0 = (i - 1) - (i - 1) % kErrorBatch;
-      ErrorChains<L>(features + size_t(i0) * dims_, s.expected.data(), i - i0, dims_, size_,
-                     errors + size_t(i0) * error_stride, error_stride);
+      if constexpr (kPacked) {
+        ErrorChains<L, false>(s.lane_features.data(), s.expected.data(), i - i0, dims_, [&](int q, const float* e) {
+          for (int p = 0; p < per_pass; ++p) {
+            const int sample = (i0 + q) * per_pass + p;
+            if (sample < n)
+              for (int j = 0; j < size_; ++j) errors[size_t(sample) * error_stride + j] = e[p * width_ + j];
+          }
+        });
+      } else {
+        ErrorChains<L, true>(features + size_t(i0) * dims_, s.expected.data(), i - i0, dims_,
+                             [&](int q, const float* e) {
+                               for (int j = 0; j < size_; ++j) errors[size_t(i0 + q) * error_stride + j] = e[j];
+                             });
+      }
     }
   }
 }
 
+template <class L>
+void ModuleGroup::Dispatch(const float* features, int n, float* poses, int pose_stride, float* errors,
+                           int error_stride, GroupScratch& s) const {
+  if (samples_per_pass() > 1)
+    Run<L, true>(features, n, poses, pose_stride, errors, error_stride, s);
+  else
+    Run<L, false>(features, n, poses, pose_stride, errors, error_stride, s);
+}
+
 void ModuleGroup::Evaluate(const float* features, int n, float* poses, int pose_stride, float* errors,
                            int error_stride, GroupScratch& s) const {
-  Run<lanes::FastLanes>(features, n, poses, pose_stride, errors, error_stride, s);
+  Dispatch<lanes::FastLanes>(features, n, poses, pose_stride, errors, error_stride, s);
 }
 
 void ModuleGroup::EvaluatePortable(const float* features, int n, float* poses, int pose_stride, float* errors,
                                    int error_stride, GroupScratch& s) const {
-  Run<lanes::PortableLanes>(features, n, poses, pose_stride, errors, error_stride, s);
+  Dispatch<lanes::PortableLanes>(features, n, poses, pose_stride, errors, error_stride, s);
 }
 
 ModuleGroups::ModuleGroups(const std::vector<CompiledModule>& modules) : modules_(int(modules.size())) {

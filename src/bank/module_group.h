@@ -10,6 +10,12 @@
 // one-module reference's, whatever the batch, the group or the thread.
 // One image costs the same as a batch of them per image: this is what makes
 // single images fast.
+// A group of at most four modules packs samples into the lanes as well: with
+// w = 1, 2 or 4 (the group's size rounded up to a power of two), lane j
+// holds module j % w of sample j / w, so 8 / w samples share one pass (the
+// last group of 18 modules, 2 of them, costs a quarter of a full group per
+// sample instead of as much). Each lane still does the reference's
+// operations, reading its own sample's features instead of a broadcast.
 #include <vector>
 
 #include "bank/compiled_module.h"
@@ -17,7 +23,7 @@
 namespace grasptune {
 
 struct GroupScratch {
-  std::vector<float> hidden, logits, poses, by_module, forward_hidden, expected;
+  std::vector<float> hidden, logits, poses, by_module, forward_hidden, expected, lane_features;
 };
 
 class ModuleGroup {
@@ -30,6 +36,8 @@ class ModuleGroup {
   explicit ModuleGroup(const std::vector<const CompiledModule*>& modules);
   int size() const { return size_; }
   int dims() const { return dims_; }
+  // Samples per pass: 8 / w for a group of w <= 4 lanes per sample, else 1.
+  int samples_per_pass() const { return kMaxModules / width_; }
 
   // Like CompiledModule::Evaluate for every module at once. Module j's
   // candidate for sample i goes to poses + i * pose_stride + j * 16, its
@@ -42,21 +50,28 @@ class ModuleGroup {
                         int error_stride, GroupScratch& s) const;
 
  private:
-  template <class Lanes, int S>
-  void Step(const float* features, int i, float* poses, int pose_stride, GroupScratch& s) const;
+  // S passes from pass i on (a pass: one sample, or samples_per_pass()
+  // of them when kPacked).
+  template <class Lanes, int S, bool kPacked>
+  void Step(const float* features, int n, int i, float* poses, int pose_stride, GroupScratch& s) const;
   template <class Matrix>
-  static std::vector<float> Interleave(const std::vector<const CompiledModule*>& ms, Matrix CompiledModule::*member);
+  std::vector<float> Interleave(const std::vector<const CompiledModule*>& ms, Matrix CompiledModule::*member) const;
   template <class Matrix>
-  static std::vector<float> Concatenate(const std::vector<const CompiledModule*>& ms, Matrix CompiledModule::*member);
-  template <class Lanes>
+  std::vector<float> Concatenate(const std::vector<const CompiledModule*>& ms, Matrix CompiledModule::*member) const;
+  const CompiledModule& LaneModule(const std::vector<const CompiledModule*>& ms, int lane) const;
+  template <class Lanes, bool kPacked>
   void Run(const float* features, int n, float* poses, int pose_stride, float* errors, int error_stride,
            GroupScratch& s) const;
+  template <class Lanes>
+  void Dispatch(const float* features, int n, float* poses, int pose_stride, float* errors, int error_stride,
+                GroupScratch& s) const;
   int size_ = 0, dims_ = 0, hidden_ = 0, kernels_ = 0, forward_hidden_ = 0;
+  int width_ = kMaxModules;  // lanes per sample (w above)
   bool skip_ = false, clamp_ = false;
   // The layers evaluated in lanes, each matrix of CompiledModule (in x out,
-  // row-major) with a module per lane: element (r, c) of module j at
-  // [(r * cols + c) * 8 + j]; vectors likewise at [c * 8 + j]. Lanes past
-  // size() repeat module 0.
+  // row-major) with a module per lane: element (r, c) of lane j's module at
+  // [(r * cols + c) * 8 + j]; vectors likewise at [c * 8 + j]. Lane j holds
+  // module j % width_, or module 0 where that is past size().
   std::vector<float> w1_, b1_, wl_, bl_, f1_, c1_, f2_, c2_;
   // The candidate's layers, module after module, each as CompiledModule
   // holds it: wm (H x 16 K), bm (16 K), skip (D x 16), pose_min, pose_max (16).

@@ -37,7 +37,7 @@ bool SameBits(const float* a, const float* b, size_t n) { return std::memcmp(a, 
 
 // Every module of a group, evaluated by the group (CPU vectors and portable
 // lanes) and one by one by the reference evaluator: the same bytes.
-void ExpectGroupMatchesReference(const Shape& shape, int modules, uint64_t seed) {
+void ExpectGroupMatchesReference(const Shape& shape, int modules, uint64_t seed, int n = 37) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> g(0, 1);
   std::vector<CompiledModule> compiled;
@@ -48,10 +48,11 @@ void ExpectGroupMatchesReference(const Shape& shape, int modules, uint64_t seed)
   ASSERT_EQ(group.size(), modules);
 
   // Features around the standardisation, some far out (tanh saturates).
-  const int n = 37;
   RowMatrixF x = RowMatrixF::NullaryExpr(n, shape.d, [&] { return float(3 + 2 * g(rng)); });
-  x.row(5).array() *= 40.0f;
-  x.row(6).setZero();
+  if (n > 6) {
+    x.row(5).array() *= 40.0f;
+    x.row(6).setZero();
+  }
 
   const int stride = modules * kNumAngles + 3;  // row padding that must stay untouched
   RowMatrixF ref_poses = RowMatrixF::Constant(n, stride, -7.0f), ref_err = RowMatrixF::Constant(n, modules, -7.0f);
@@ -71,7 +72,9 @@ void ExpectGroupMatchesReference(const Shape& shape, int modules, uint64_t seed)
   }
   // The reference's candidates differ between samples and modules (the
   // comparison above is not of constants), and the clamp acted.
-  EXPECT_GT((ref_poses.row(0) - ref_poses.row(1)).norm(), 1.0f);
+  if (n > 1) {
+    EXPECT_GT((ref_poses.row(0) - ref_poses.row(1)).norm(), 1.0f);
+  }
   if (modules > 1) {
     EXPECT_GT((ref_poses.row(0).head(16) - ref_poses.row(0).segment(16, 16)).norm(), 1.0f);
   }
@@ -83,6 +86,24 @@ void ExpectGroupMatchesReference(const Shape& shape, int modules, uint64_t seed)
 
 TEST(ModuleGroup, PaperShapeWithSkipAndClampGivesTheReferenceBytes) {
   for (int modules : {1, 2, 7, 8}) ExpectGroupMatchesReference({30, 9, 10, 9, true, true}, modules, 10 + modules);
+}
+
+// Groups of up to four modules put 8 / w samples side by side (w: the size
+// rounded up to a power of two); a last pass with fewer samples, and a
+// single sample, still give the reference's bytes.
+TEST(ModuleGroup, SmallGroupsPackSamplesAndGiveTheReferenceBytes) {
+  std::mt19937_64 rng(4);
+  std::vector<CompiledModule> compiled;
+  for (int j = 0; j < 8; ++j) compiled.emplace_back(ShapedModule({30, 9, 10, 9, true, true}, rng));
+  const int want[] = {8, 4, 2, 2, 1, 1, 1, 1};
+  for (int size = 1; size <= 8; ++size) {
+    std::vector<const CompiledModule*> ptrs;
+    for (int j = 0; j < size; ++j) ptrs.push_back(&compiled[j]);
+    EXPECT_EQ(ModuleGroup(ptrs).samples_per_pass(), want[size - 1]) << size << " modules";
+  }
+  for (int modules : {1, 2, 3, 4})
+    for (int n : {1, 2, 3, 5, 9}) ExpectGroupMatchesReference({30, 9, 10, 9, true, true}, modules, 40 + n, n);
+  ExpectGroupMatchesReference({13, 5, 3, 7, false, false}, 2, 50, 11);
 }
 
 TEST(ModuleGroup, OddShapesWithoutSkipGiveTheReferenceBytes) {
