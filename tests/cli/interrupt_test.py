@@ -75,27 +75,31 @@ generate_interrupted_while("generating", signal.SIGINT, while_generating, GEN_BI
 generate_interrupted_while("writing", signal.SIGTERM, while_writing)
 
 
+# The data set both train runs read, outside their folders.
+TRAIN_DATA = os.path.join(WORK, "train-data.h5")
+made = subprocess.run(GEN + ["-o", TRAIN_DATA], capture_output=True, text=True)
+check(made.returncode == 0, f"train: its data set is generated ({made.stderr[-300:]})")
+
+
 def train_interrupted(sig):
     """A signal while `train` runs its grid: no model file, no temporary."""
     d = os.path.join(WORK, "train-" + signal.Signals(sig).name)
     os.makedirs(d)
-    data = os.path.join(d, "set.h5")
-    made = subprocess.run(GEN + ["-o", data], capture_output=True, text=True)
-    check(made.returncode == 0, f"train: its data set is generated ({made.stderr[-300:]})")
+    data = TRAIN_DATA
     model = os.path.join(d, "model.gtm")
     # The full grid on 3 views without early stopping: tens of seconds of
     # training (2 s with early stopping), so the signal comes mid-run.
     p = subprocess.Popen([EXE, "train", data, "--views=-40:40:40", "--split", "4/3/3", "--mdn-patience", "0",
                           "--mlp-patience", "0", "-q", "-o", model],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    time.sleep(1.0)
-    check(p.poll() is None, "train still training after 1 s")
+    time.sleep(0.5)
+    check(p.poll() is None, "train still training after 0.5 s")
     p.send_signal(sig)
     _, stderr = p.communicate(timeout=60)
     name = signal.Signals(sig).name
     check(p.returncode == 128 + sig, f"train, {name}: exit status {p.returncode} (want {128 + sig})")
     check(name in stderr, f"train, {name}: a message on stderr ({stderr.strip()!r})")
-    check(files_under(d) == ["set.h5"], f"train, {name}: no model file or temporary left ({files_under(d)})")
+    check(files_under(d) == [], f"train, {name}: no model file or temporary left ({files_under(d)})")
 
 
 train_interrupted(signal.SIGINT)
