@@ -1,8 +1,7 @@
 #pragma once
-// Pictures for reports: bar charts (ours beside the paper's, by viewpoint) and
-// sheets of input image | rendering of the estimated pose | E_NORM, like the
-// paper's Table 4. Drawn with the built-in bitmap font (cli/bitmap_font.h).
-#include <optional>
+// Pictures for reports: sheets of input image | rendering of the estimated
+// pose | E_NORM, like the paper's Table 4, captions in the built-in bitmap
+// font (cli/bitmap_font.h).
 #include <string>
 #include <vector>
 
@@ -12,15 +11,6 @@
 #include "util/image.h"
 
 namespace grasptune {
-
-struct BarGroup {
-  std::string label;               // "-20", "PG 0", ...
-  std::optional<double> ours, paper;  // missing bars are left out
-};
-
-// Two bars per group (ours dark blue, paper orange), a y axis from 0 to the
-// largest value, the value printed above each bar.
-RgbImage BarChart(const std::string& title, const std::vector<BarGroup>& groups);
 
 struct SheetCell {
   GrayImage input;
