@@ -77,6 +77,48 @@ Table MakeTable(const std::vector<ReproduceEntry>& entries, const std::string& d
   return t;
 }
 
+// The RMS chart of one (data set, experiment): per test set, action-tuned
+// (preset best) beside the baselines that do not tune to actions, and the
+// paper's figure; whiskers one sd over repeats.
+RgbImage RmsChart(const std::vector<ReproduceEntry>& entries, const std::string& dataset,
+                  const std::string& experiment) {
+  const std::vector<std::string> shown = {"action-tuned", "global-mdn", "ridge", "knn"};
+  std::vector<std::string> groups;
+  std::vector<std::pair<std::string, double>> keys;
+  std::vector<ChartSeries> series;
+  for (const std::string& method : shown)
+    for (const auto& e : entries) {
+      if (e.dataset != dataset || e.spec.name != experiment || e.runs.empty() ||
+          !(e.method == MethodSpec{method, "best"}))
+        continue;
+      std::vector<const MethodRun*> runs;
+      for (const auto& r : e.runs) runs.push_back(&r.run);
+      const std::vector<SummaryRow> summary = Summarize(runs);
+      if (groups.empty())
+        for (const auto& row : summary) {
+          groups.push_back(RowLabel(e.spec, row.grasp_class, row.view));
+          keys.emplace_back(row.grasp_class, row.view);
+        }
+      if (summary.size() != groups.size()) continue;
+      ChartSeries c{method, {}, {}};
+      for (const auto& row : summary) {
+        c.mean.push_back(row.rms_mean);
+        c.sd.push_back(row.rms_sd);
+      }
+      series.push_back(std::move(c));
+    }
+  ChartSeries paper{"paper", {}, {}};
+  bool any = false;
+  for (const auto& [cls, view] : keys) {
+    const PaperRow* p = FindPaperRow(experiment, cls, view);
+    paper.mean.push_back(p ? std::optional<double>(p->rms) : std::nullopt);
+    any = any || p;
+  }
+  if (any) series.push_back(std::move(paper));
+  if (series.empty()) return RgbImage();
+  return GroupedBarChart(fmt::format("{} RMS ON {}", experiment, dataset), groups, series);
+}
+
 // Display width: the UTF-8 "±" counts as one column.
 size_t Width(const std::string& s) {
   size_t w = 0;
@@ -206,6 +248,15 @@ std::vector<std::string> WriteReport(const ReportContext& ctx, const std::vector
       md += fmt::format("Modules at views {}; test views {}.\n\n", fmt::join(spec.module_views, ", "),
                         fmt::join(spec.test_views, ", "));
       md += "RMS (mean ± sd over repeats):\n\n" + MarkdownTable(MakeTable(entries, d.name, spec.name, Metric::kRms));
+      if (const RgbImage chart = RmsChart(entries, d.name, spec.name); chart.width > 0) {
+        const std::string rel = fmt::format("{}/{}/rms.png", d.name, spec.name);
+        std::filesystem::create_directories((ctx.out / rel).parent_path());
+        WritePng(ctx.out / rel, chart);
+        written.push_back(rel);
+        md += fmt::format("\n![RMS per test set: action-tuned beside the baselines and the paper, whiskers one sd "
+                          "over repeats]({})\n",
+                          rel);
+      }
       if (spec.esel_applies)
         md += "\nE_SEL (mean ± sd over repeats):\n\n" +
               MarkdownTable(MakeTable(entries, d.name, spec.name, Metric::kEsel));
