@@ -31,8 +31,10 @@ RgbImage GroupedBarChart(const std::string& title, const std::vector<std::string
   const Rgb ink{20, 20, 20}, grid{215, 215, 215};
   const int bars = int(series.size()), groups_n = int(groups.size()), gap = 10;
   const int left = 34, top_margin = 30, plot = 170, bottom = 20;
+  // A legend entry: swatch, gap, name, gap.
+  auto legend_entry = [](const ChartSeries& s) { return 14 + TextWidth(s.name) + 10; };
   int legend_w = 0;
-  for (const auto& s : series) legend_w += 14 + TextWidth(s.name) + 10;
+  for (const auto& s : series) legend_w += legend_entry(s);
   // Bars 7 px wide at least, wider (up to 16) where the title or legend
   // leave room: the groups span the chart.
   const int min_width = std::max(legend_w + 16, TextWidth(title, 2) + 16);
@@ -83,7 +85,7 @@ RgbImage GroupedBarChart(const std::string& title, const std::vector<std::string
   for (int b = 0; b < bars; ++b) {
     FillRect(img, lx, ly, 8, 8, kColours[b % kColourCount]);
     DrawText(img, lx + 12, ly + 1, series[b].name, ink);
-    lx += 14 + TextWidth(series[b].name) + 10;
+    lx += legend_entry(series[b]);
   }
   return img;
 }

@@ -1,6 +1,7 @@
 #include "cli/reproduce_report.h"
 
 #include <algorithm>
+#include <optional>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -79,8 +80,8 @@ Table MakeTable(const std::vector<ReproduceEntry>& entries, const std::string& d
 
 // The RMS chart of one (data set, experiment): per test set, action-tuned
 // (preset best) beside the baselines that do not tune to actions, and the
-// paper's figure; whiskers one sd over repeats.
-RgbImage RmsChart(const std::vector<ReproduceEntry>& entries, const std::string& dataset,
+// paper's figure; whiskers one sd over repeats. None when no method ran.
+std::optional<RgbImage> RmsChart(const std::vector<ReproduceEntry>& entries, const std::string& dataset,
                   const std::string& experiment) {
   const std::vector<std::string> shown = {"action-tuned", "global-mdn", "ridge", "knn"};
   std::vector<std::string> groups;
@@ -115,7 +116,7 @@ RgbImage RmsChart(const std::vector<ReproduceEntry>& entries, const std::string&
     any = any || p;
   }
   if (any) series.push_back(std::move(paper));
-  if (series.empty()) return RgbImage();
+  if (series.empty()) return std::nullopt;
   return GroupedBarChart(fmt::format("{} RMS ON {}", experiment, dataset), groups, series);
 }
 
@@ -248,10 +249,10 @@ std::vector<std::string> WriteReport(const ReportContext& ctx, const std::vector
       md += fmt::format("Modules at views {}; test views {}.\n\n", fmt::join(spec.module_views, ", "),
                         fmt::join(spec.test_views, ", "));
       md += "RMS (mean ± sd over repeats):\n\n" + MarkdownTable(MakeTable(entries, d.name, spec.name, Metric::kRms));
-      if (const RgbImage chart = RmsChart(entries, d.name, spec.name); chart.width > 0) {
+      if (const std::optional<RgbImage> chart = RmsChart(entries, d.name, spec.name)) {
         const std::string rel = fmt::format("{}/{}/rms.png", d.name, spec.name);
         std::filesystem::create_directories((ctx.out / rel).parent_path());
-        WritePng(ctx.out / rel, chart);
+        WritePng(ctx.out / rel, *chart);
         written.push_back(rel);
         md += fmt::format("\n![RMS per test set: action-tuned beside the baselines and the paper, whiskers one sd "
                           "over repeats]({})\n",
