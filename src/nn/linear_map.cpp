@@ -4,9 +4,8 @@
 #include <cmath>
 #include <vector>
 
-#include <Eigen/Cholesky>
-
 #include "util/error.h"
+#include "util/linalg.h"
 
 namespace grasptune {
 
@@ -75,7 +74,7 @@ LinearMap FitRidge(const Eigen::MatrixXd& x, const Eigen::MatrixXd& t, const Eig
       Eigen::MatrixXd a = xtx;
       a.diagonal().array() += c * scale;
       // LDLT copes with the singular X'X of c = 0 when D > N (a pseudo-solution).
-      trial.w = a.ldlt().solve(xtt);
+      trial.w = SolveSymmetric(a, xtt);
     }
     if (!trial.w.allFinite()) continue;
     const double err = x_val.rows() ? (trial.Apply(x_val) - t_val).rowwise().squaredNorm().mean() : 0;

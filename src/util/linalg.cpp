@@ -1,5 +1,6 @@
 #include "util/linalg.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 
@@ -9,6 +10,12 @@ Eigen::MatrixXd OrthonormalColumns(const Eigen::MatrixXd& a) {
   Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
   return qr.householderQ() * Eigen::MatrixXd::Identity(a.rows(), a.cols());
 }
+
+Eigen::MatrixXd LeastSquaresSolution(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return Eigen::HouseholderQR<Eigen::MatrixXd>(a).solve(b);
+}
+
+Eigen::MatrixXd SolveSymmetric(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return a.ldlt().solve(b); }
 
 SymmetricEigen SymmetricEigenpairs(const Eigen::MatrixXd& s) {
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(s);

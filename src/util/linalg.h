@@ -20,4 +20,12 @@ struct SymmetricEigen {
 };
 SymmetricEigen SymmetricEigenpairs(const Eigen::MatrixXd& s);
 
+// x with a x = b for a symmetric positive semidefinite a (n x n; Eigen's LDLT
+// with pivoting, which also gives a pseudo-solution when a is singular).
+Eigen::MatrixXd SolveSymmetric(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
+
+// The least-squares solution of a x = b (m x n, m >= n, full column rank;
+// Householder QR).
+Eigen::MatrixXd LeastSquaresSolution(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
+
 }  // namespace grasptune

@@ -4,9 +4,8 @@
 
 #include <random>
 
-#include <Eigen/Cholesky>
-
 #include "util/error.h"
+#include "util/linalg.h"
 
 namespace grasptune {
 namespace {
@@ -52,7 +51,7 @@ TEST(Ridge, PenaltyChosenOnValidationWhenTheDataAreNoisy) {
   EXPECT_GT(m.factor, 0);
   LinearMap plain = m;
   const Eigen::MatrixXd xc = d.x.rowwise() - d.x.colwise().mean();
-  plain.w = (xc.transpose() * xc).ldlt().solve(xc.transpose() * (d.t.rowwise() - d.t.colwise().mean()));
+  plain.w = SolveSymmetric(xc.transpose() * xc, xc.transpose() * (d.t.rowwise() - d.t.colwise().mean()));
   const double plain_mse = (plain.Apply(d.xv) - d.tv).rowwise().squaredNorm().mean();
   EXPECT_LT(m.validation_mse, plain_mse);
 }

@@ -1,11 +1,12 @@
 #pragma once
 // Small problems with known answers, shared by the nn tests.
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <cmath>
 #include <random>
 
 #include "nn/function.h"
 #include "nn/random.h"
+#include "util/linalg.h"
 
 namespace grasptune::testing {
 
@@ -24,7 +25,7 @@ class LeastSquares : public DifferentiableFunction {
     for (int i = 0; i < a_.size(); ++i) a_.data()[i] = Normal(rng);
     for (int i = 0; i < rows; ++i) b_[i] = Normal(rng);
   }
-  Eigen::VectorXd Solution() const { return a_.colPivHouseholderQr().solve(b_); }
+  Eigen::VectorXd Solution() const { return LeastSquaresSolution(a_, b_); }
   int num_parameters() const override { return int(a_.cols()); }
   double Evaluate(const Eigen::VectorXd& w) const override { return 0.5 * (a_ * w - b_).squaredNorm(); }
   double EvaluateWithGradient(const Eigen::VectorXd& w, Eigen::VectorXd* g) const override {
