@@ -110,7 +110,8 @@ endfunction()
 # -DGRASPTUNE_PCH=OFF -DGRASPTUNE_UNITY_BUILD=OFF to see one.
 option(GRASPTUNE_PCH "Precompile the heavy headers" ON)
 set(GT_PCH_HEADERS <algorithm> <cmath> <cstdint> <filesystem> <functional> <limits> <memory> <random>
-                   <string> <vector> <Eigen/Dense> <fmt/format.h> <nlohmann/json.hpp>)
+                   <string> <vector> <Eigen/Dense> <fmt/format.h> <nlohmann/json.hpp>
+                   ${CMAKE_SOURCE_DIR}/src/util/eigen_kernels.h)
 # The compiler cache, off by default with precompiled headers: the header
 # holds its build folder's absolute paths, so no other clone or folder ever
 # hits the cache, and the misses cost a fresh clone's make test about 15 s
