@@ -38,13 +38,21 @@ all: build
 setup:
 	@bash scripts/setup
 
+gt_configure_release = $(call gt_configure,$(BUILD),-DCMAKE_BUILD_TYPE=Release)
+
 configure: setup
-	@$(call gt_configure,$(BUILD),-DCMAKE_BUILD_TYPE=Release)
+	@$(gt_configure_release)
 
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-test: build
+# The hand mesh (an npm fetch of about 6 s, which only the tests read) comes
+# while CMake configures on the other core and the build runs.
+test:
+	@bash scripts/setup --packages
+	@bash scripts/setup --hand & hand=$$!; \
+	  ( $(gt_configure_release) ) && cmake --build $(BUILD) -j $(JOBS); built=$$?; \
+	  wait $$hand; fetched=$$?; [ $$built = 0 ] && [ $$fetched = 0 ]
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600
 
 reproduce: build

@@ -207,7 +207,7 @@ TEST_F(BankTest, SaveLoadRoundTripGivesIdenticalEstimates) {
   std::filesystem::remove(path);
   ASSERT_EQ(loaded.num_modules(), 2);
   EXPECT_EQ(loaded.modules()[1].key.grasp_class, "BB");
-  EXPECT_EQ(loaded.info()["note"], "synthetic");
+  EXPECT_EQ(loaded.info()["note"].get<std::string>(), "synthetic");
   EXPECT_EQ(loaded.modules()[0].selection.mdn_grid.size(), 4u);
   EXPECT_EQ(loaded.modules()[0].selection.mdn_choice, bank.modules()[0].selection.mdn_choice);
   for (int m = 0; m < 2; ++m) {  // the default training fits a skip path

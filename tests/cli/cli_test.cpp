@@ -57,22 +57,22 @@ TEST(GenerateCommand, WritesTheRequestedSet) {
   EXPECT_EQ(d.width, 24);
   EXPECT_EQ(d.height, 33);
   EXPECT_EQ(d.class_names, (std::vector<std::string>{"PG", "WH"}));
-  EXPECT_EQ(nlohmann::json::parse(d.generator_options_json)["frames"], 8);
+  EXPECT_EQ(nlohmann::json::parse(d.generator_options_json)["frames"].get<int>(), 8);
 }
 
 TEST(GenerateCommand, DatasetPicksTheProtocolAndOptionsOverrideIt) {
   // Default: the paper protocol, one pen cup and one tennis ball.
   const Dataset paper = ReadDataset(SharedSet());
-  EXPECT_EQ(nlohmann::json::parse(paper.generator_options_json)["dataset"], "paper");
+  EXPECT_EQ(nlohmann::json::parse(paper.generator_options_json)["dataset"].get<std::string>(), "paper");
   ASSERT_EQ(paper.objects.size(), 4u);
   for (const ActionObject& o : paper.objects) EXPECT_EQ(o.size_mm, o.grasp_class == 0 ? 80.f : 67.f);
   const fs::path varied = Dir() / "varied.h5";
   ASSERT_EQ(RunArgs(Generate(varied, {"--dataset", "varied", "--noise-deg", "2"})), 0);
   const Dataset v = ReadDataset(varied);
   const auto j = nlohmann::json::parse(v.generator_options_json);
-  EXPECT_EQ(j["dataset"], "varied");
-  EXPECT_EQ(j["sensor_noise_deg"], 2);
-  EXPECT_EQ(j["actions"], 2);
+  EXPECT_EQ(j["dataset"].get<std::string>(), "varied");
+  EXPECT_EQ(j["sensor_noise_deg"].get<int>(), 2);
+  EXPECT_EQ(j["actions"].get<int>(), 2);
   EXPECT_NE(v.FindObject(0, 0)->size_mm, v.FindObject(0, 1)->size_mm);
   fs::remove(varied);
   EXPECT_EQ(RunArgs(Generate(Dir() / "bad.h5", {"--dataset", "nope"})), 1);
@@ -125,7 +125,7 @@ TEST(StatsCommand, WritesJson) {
   const fs::path json = Dir() / "stats.json";
   ASSERT_EQ(RunArgs({"stats", SharedSet().string(), "--json", json.string()}), 0);
   auto j = nlohmann::json::parse(ReadFile(json, "stats"));
-  EXPECT_EQ(j["overall"]["actions"], 4);
+  EXPECT_EQ(j["overall"]["actions"].get<int>(), 4);
   EXPECT_EQ(j["classes"].size(), 2u);
   const double share = j["overall"]["pc12_share"];
   EXPECT_GT(share, 0);
@@ -228,12 +228,12 @@ TEST(EstimateCommand, JsonUncertaintyAndInfo) {
   ASSERT_EQ(RunArgs({"info", model.string(), "--json", info.string()}), 0);
   const auto d = nlohmann::json::parse(ReadFile(info, "json"));
   ASSERT_EQ(d["modules"].size(), 2u);
-  EXPECT_EQ(d["modules"][0]["label"], "PG@0");
-  EXPECT_EQ(d["modules"][1]["mdn"]["kernels"], 4);
+  EXPECT_EQ(d["modules"][0]["label"].get<std::string>(), "PG@0");
+  EXPECT_EQ(d["modules"][1]["mdn"]["kernels"].get<int>(), 4);
   EXPECT_EQ(d["modules"][1]["mdn"]["grid"].size(), 1u);
-  EXPECT_EQ(d["features"]["components"], 5);
-  EXPECT_EQ(d["info"]["split"]["split"], "1/1/1");
-  EXPECT_EQ(d["info"]["dataset"]["generator_options"]["frames"], 8);
+  EXPECT_EQ(d["features"]["components"].get<int>(), 5);
+  EXPECT_EQ(d["info"]["split"]["split"].get<std::string>(), "1/1/1");
+  EXPECT_EQ(d["info"]["dataset"]["generator_options"]["frames"].get<int>(), 8);
   EXPECT_EQ(RunArgs({"info", data.string()}), 1);  // not a model file
   EXPECT_EQ(RunArgs({"info", (Dir() / "missing.gtm").string()}), 1);
 }

@@ -54,8 +54,8 @@ TEST(GraspTableGenerate, UserClassGeneratesAndIsRecorded) {
   const auto j = nlohmann::json::parse(d.generator_options_json);
   ASSERT_TRUE(j.contains("grasp_classes")) << d.generator_options_json;
   ASSERT_EQ(j["grasp_classes"].size(), 2u);
-  EXPECT_EQ(j["grasp_classes"][1]["name"], "TP");
-  EXPECT_EQ(j["grasp_classes"][1]["min_size_mm"], 20.0);
+  EXPECT_EQ(j["grasp_classes"][1]["name"].get<std::string>(), "TP");
+  EXPECT_EQ(j["grasp_classes"][1]["min_size_mm"].get<double>(), 20.0);
   // The stored definitions are a table file of their own: they parse back.
   const GraspTable back =
       ParseGraspTable(nlohmann::json({{"format", 1}, {"varied", j["grasp_classes"]}}).dump(), "stored");

@@ -99,8 +99,8 @@ TEST(DatasetStats, SynergiesAndPeakTiming) {
   EXPECT_EQ(s.overall.actions, 60);
   EXPECT_NEAR(s.overall.peak_mean, 0.7, 1e-12);
   auto j = nlohmann::json::parse(s.ToJson());
-  EXPECT_EQ(j["overall"]["actions"], 60);
-  EXPECT_EQ(j["classes"][1]["name"], "WH");
+  EXPECT_EQ(j["overall"]["actions"].get<int>(), 60);
+  EXPECT_EQ(j["classes"][1]["name"].get<std::string>(), "WH");
   EXPECT_NE(s.Table().find("PG"), std::string::npos);
 }
 
