@@ -367,7 +367,9 @@ if(GRASPTUNE_TESTS)
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install/consumer.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
                    ${CMAKE_BINARY_DIR}/test-install ${CMAKE_CXX_COMPILER}
                    $<IF:$<BOOL:${GRASPTUNE_PYTHON}>,${GRASPTUNE_PYTHON_EXECUTABLE},none> "${GRASPTUNE_PYTHON_INSTALL_DIR}")
-  set_tests_properties(installed_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
+  # (Not RUN_SERIAL: it reads the build folder, which no other test writes,
+  # and runs beside them like the other script tests.)
+  set_tests_properties(installed_consumer PROPERTIES TIMEOUT 600 COST 60
     ENVIRONMENT "GT_CONSUMER_LINK_FLAGS=${GT_SANITIZE_CONSUMER_FLAGS};GT_PYTHON_PRELOAD=${GT_ASAN_RUNTIME}")
 endif()
 
