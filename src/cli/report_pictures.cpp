@@ -16,6 +16,12 @@ std::string AxisLabel(double v) { return v >= 10 ? fmt::format("{:.0f}", v) : fm
 
 bool Finite(const std::optional<double>& v) { return v && std::isfinite(*v); }
 
+// Series s's sd at group g: 0 where it has none, or none that is finite and
+// positive.
+double SdAt(const ChartSeries& s, size_t g) {
+  return !s.sd.empty() && Finite(s.sd[g]) ? std::max(*s.sd[g], 0.0) : 0.0;
+}
+
 }  // namespace
 
 RgbImage GroupedBarChart(const std::string& title, const std::vector<std::string>& groups,
@@ -46,10 +52,7 @@ RgbImage GroupedBarChart(const std::string& title, const std::vector<std::string
   double top = 0;
   for (const auto& s : series)
     for (size_t g = 0; g < groups.size(); ++g)
-      if (Finite(s.mean[g])) {
-        const double sd = !s.sd.empty() && Finite(s.sd[g]) ? *s.sd[g] : 0.0;
-        top = std::max(top, *s.mean[g] + std::max(sd, 0.0));
-      }
+      if (Finite(s.mean[g])) top = std::max(top, *s.mean[g] + SdAt(s, g));
   if (!(top > 0) || !std::isfinite(top)) top = 1;
 
   DrawText(img, 8, 6, title, ink, 2);
@@ -68,8 +71,8 @@ RgbImage GroupedBarChart(const std::string& title, const std::vector<std::string
       const Rgb c = kColours[b % kColourCount];
       const int bx = x0 + b * bar, h = height(*s.mean[g]);
       FillRect(img, bx, base - h, bar - 1, h, c);
-      if (!s.sd.empty() && Finite(s.sd[g]) && *s.sd[g] > 0) {
-        const int lo = height(*s.mean[g] - *s.sd[g]), hi = height(*s.mean[g] + *s.sd[g]);
+      if (const double sd = SdAt(s, g); sd > 0) {
+        const int lo = height(*s.mean[g] - sd), hi = height(*s.mean[g] + sd);
         const int cx = bx + (bar - 2) / 2;  // the bar's middle column (it is bar - 1 wide)
         FillRect(img, cx, base - hi, 1, hi - lo + 1, ink);
         FillRect(img, cx - 2, base - hi, 5, 1, ink);

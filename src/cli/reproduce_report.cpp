@@ -29,6 +29,13 @@ std::string RowLabel(const ExperimentSpec& spec, const std::string& cls, double 
   return spec.classes.size() > 1 ? fmt::format("{} {:g}", cls, view) : fmt::format("{:g}", view);
 }
 
+// An entry's runs summarised per test set (class, view).
+std::vector<SummaryRow> SummarizeEntry(const ReproduceEntry& e) {
+  std::vector<const MethodRun*> runs;
+  for (const auto& r : e.runs) runs.push_back(&r.run);
+  return Summarize(runs);
+}
+
 Table MakeTable(const std::vector<ReproduceEntry>& entries, const std::string& dataset, const std::string& experiment,
                 Metric metric) {
   Table t;
@@ -36,9 +43,7 @@ Table MakeTable(const std::vector<ReproduceEntry>& entries, const std::string& d
   const ExperimentSpec* spec = nullptr;
   for (const auto& e : entries) {
     if (e.dataset != dataset || e.spec.name != experiment || e.runs.empty()) continue;
-    std::vector<const MethodRun*> runs;
-    for (const auto& r : e.runs) runs.push_back(&r.run);
-    const std::vector<SummaryRow> summary = Summarize(runs);
+    const std::vector<SummaryRow> summary = SummarizeEntry(e);
     if (!spec) {
       spec = &e.spec;
       t.header.push_back("method");
@@ -47,7 +52,7 @@ Table MakeTable(const std::vector<ReproduceEntry>& entries, const std::string& d
         t.header.push_back(RowLabel(e.spec, s.grasp_class, s.view));
       }
     }
-    if (metric == Metric::kEsel && !runs.front()->selects) continue;
+    if (metric == Metric::kEsel && !e.runs.front().run.selects) continue;
     std::vector<std::string> row{e.method.Label()};
     for (const auto& s : summary) {
       switch (metric) {
@@ -82,7 +87,7 @@ Table MakeTable(const std::vector<ReproduceEntry>& entries, const std::string& d
 // (preset best) beside the baselines that do not tune to actions, and the
 // paper's figure; whiskers one sd over repeats. None when no method ran.
 std::optional<RgbImage> RmsChart(const std::vector<ReproduceEntry>& entries, const std::string& dataset,
-                  const std::string& experiment) {
+                                 const std::string& experiment) {
   const std::vector<std::string> shown = {"action-tuned", "global-mdn", "ridge", "knn"};
   std::vector<std::string> groups;
   std::vector<std::pair<std::string, double>> keys;
@@ -92,9 +97,7 @@ std::optional<RgbImage> RmsChart(const std::vector<ReproduceEntry>& entries, con
       if (e.dataset != dataset || e.spec.name != experiment || e.runs.empty() ||
           !(e.method == MethodSpec{method, "best"}))
         continue;
-      std::vector<const MethodRun*> runs;
-      for (const auto& r : e.runs) runs.push_back(&r.run);
-      const std::vector<SummaryRow> summary = Summarize(runs);
+      const std::vector<SummaryRow> summary = SummarizeEntry(e);
       if (groups.empty())
         for (const auto& row : summary) {
           groups.push_back(RowLabel(e.spec, row.grasp_class, row.view));
