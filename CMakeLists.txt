@@ -259,6 +259,14 @@ endfunction()
 include(GoogleTest)
 enable_testing()
 
+# The Python module is made first: Ninja (1.11, Debian's) starts the jobs that
+# are ready in the order build.ninja lists them, which is the order the
+# targets are made here, directory by directory. Its one batch (about 20 s,
+# with no precompiled header) listed last was left compiling alone at the end
+# of a fresh build, one core idle for 17 s.
+if(GRASPTUNE_PYTHON)
+  include(python/module.cmake)
+endif()
 grasptune_module(util DEPS Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt PNG::PNG OpenMP::OpenMP_CXX)
 grasptune_module(hand DEPS gt_util TinyGLTF::TinyGLTF)
 grasptune_module(grasp DEPS gt_hand)
@@ -362,10 +370,6 @@ set_tests_properties(reproduce_small PROPERTIES FIXTURES_REQUIRED reproduce_clea
 add_test(NAME check_results
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/experiments/check_results.py ${GT_REPRODUCE_DIR}/out)
 set_tests_properties(check_results PROPERTIES FIXTURES_REQUIRED reproduce_results TIMEOUT 300)
-
-if(GRASPTUNE_PYTHON)
-  add_subdirectory(python)
-endif()
 
 # The installed package used as a consumer would: install into a temporary
 # prefix, build examples/cpp against it, run it (tests/install/consumer.sh).

@@ -15,14 +15,14 @@ if(NOT numpy_found EQUAL 0)
 endif()
 
 set(GT_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
-file(GLOB py_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB py_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/*.cpp)
 # NO_EXTRAS: no link-time optimisation (a slow link for nothing measurable here).
 pybind11_add_module(grasptune_python NO_EXTRAS ${py_srcs})
 grasptune_glue_code(grasptune_python NO_PCH)
 set_target_properties(grasptune_python PROPERTIES OUTPUT_NAME grasptune LIBRARY_OUTPUT_DIRECTORY ${GT_PYTHON_DIR})
 target_link_libraries(grasptune_python PRIVATE gt_experiments gt_cpu_check grasptune_warnings)
 add_custom_command(TARGET grasptune_python POST_BUILD
-                   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/grasptune.pyi
+                   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_LIST_DIR}/grasptune.pyi
                            ${GT_PYTHON_DIR}/grasptune.pyi)
 
 if(GRASPTUNE_TESTS)
@@ -37,4 +37,4 @@ endif()
 set(GRASPTUNE_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
     "Where cmake --install puts the Python module, relative to the prefix")
 install(TARGETS grasptune_python LIBRARY DESTINATION ${GRASPTUNE_PYTHON_INSTALL_DIR})
-install(FILES grasptune.pyi DESTINATION ${GRASPTUNE_PYTHON_INSTALL_DIR})
+install(FILES ${CMAKE_CURRENT_LIST_DIR}/grasptune.pyi DESTINATION ${GRASPTUNE_PYTHON_INSTALL_DIR})
