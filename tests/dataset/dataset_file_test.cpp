@@ -83,10 +83,13 @@ void AddObjects(Dataset& d) {
     }
 }
 
+// Whether /usr/bin/python3 has h5py and numpy installed: located, not
+// imported (an import takes 0.2 s, and each test runs in a process of its own).
 bool HavePythonH5py() {
   static const bool have =
       fs::exists("/usr/bin/python3") &&
-      std::system("/usr/bin/python3 -c 'import h5py, numpy' 2>/dev/null") == 0;
+      std::system("/usr/bin/python3 -c 'import importlib.util as u, sys; "
+                  "sys.exit(not (u.find_spec(\"h5py\") and u.find_spec(\"numpy\")))' 2>/dev/null") == 0;
   return have;
 }
 
