@@ -269,11 +269,6 @@ if(GRASPTUNE_PYTHON)
   include(python/module.cmake)
 endif()
 grasptune_module(util DEPS Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt PNG::PNG OpenMP::OpenMP_CXX)
-# nlohmann/json.hpp without its literals (cmake/json_without_literals.cmake),
-# for everything built here; a system folder, like the package's own.
-if(GT_JSON_INCLUDE_DIR)
-  target_include_directories(gt_util SYSTEM BEFORE PUBLIC $<BUILD_INTERFACE:${GT_JSON_INCLUDE_DIR}>)
-endif()
 grasptune_module(hand DEPS gt_util TinyGLTF::TinyGLTF)
 grasptune_module(grasp DEPS gt_hand)
 # The built-in grasp classes: data/grasp_classes.json compiled into gt_grasp as

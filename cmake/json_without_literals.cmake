@@ -9,10 +9,10 @@
 # in the build folder; everything else of the package (json_fwd.hpp and the
 # detail/ headers the copy includes) is read where it is installed.
 #
-# Sets GT_JSON_INCLUDE_DIR to the folder holding nlohmann/json.hpp (the
-# copy), or to nothing when the header does not have the expected shape, in
-# which case the package's header is used as it is.
-set(GT_JSON_INCLUDE_DIR "")
+# The copy's folder goes first in the include folders of the package's target
+# (nlohmann_json::nlohmann_json), so that every target built with it reads the
+# copy. When the header does not have the expected shape, the package's
+# header is used as it is.
 get_target_property(gt_json_dirs nlohmann_json::nlohmann_json INTERFACE_INCLUDE_DIRECTORIES)
 find_file(GT_JSON_HEADER nlohmann/json.hpp PATHS ${gt_json_dirs} NO_DEFAULT_PATH NO_CACHE)
 if(GT_JSON_HEADER)
@@ -33,7 +33,8 @@ if(GT_JSON_HEADER)
     string(SUBSTRING "${gt_json}" ${gt_after} -1 gt_tail)
     # The global using-declarations of the literals (JSON_USE_GLOBAL_UDLS).
     string(REGEX REPLACE "\n    using nlohmann::literals::json_literals::operator \"\" _json[a-z_]*;[^\n]*" "" gt_tail "${gt_tail}")
-    set(gt_copy ${CMAKE_BINARY_DIR}/generated-json/nlohmann/json.hpp)
+    set(gt_copy_dir ${CMAKE_BINARY_DIR}/generated-json)
+    set(gt_copy ${gt_copy_dir}/nlohmann/json.hpp)
     file(WRITE ${gt_copy}.new
          "// Made by cmake/json_without_literals.cmake from ${GT_JSON_HEADER}:\n"
          "// that header without its two user-defined literals (operator\"\"_json,\n"
@@ -42,9 +43,9 @@ if(GT_JSON_HEADER)
     # Rewritten only when it changes, so that a reconfigure rebuilds nothing.
     configure_file(${gt_copy}.new ${gt_copy} COPYONLY)
     file(REMOVE ${gt_copy}.new)
-    set(GT_JSON_INCLUDE_DIR ${CMAKE_BINARY_DIR}/generated-json)
+    set_target_properties(nlohmann_json::nlohmann_json PROPERTIES
+                          INTERFACE_INCLUDE_DIRECTORIES "${gt_copy_dir};${gt_json_dirs}")
+    return()
   endif()
 endif()
-if(NOT GT_JSON_INCLUDE_DIR)
-  message(STATUS "nlohmann/json.hpp used as installed (its literals were not where expected)")
-endif()
+message(STATUS "nlohmann/json.hpp used as installed (its literals were not where expected)")
