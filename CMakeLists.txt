@@ -174,8 +174,9 @@ endif()
 
 # Contraction of a * b + c into fused multiply-adds. GCC contracts C++ by
 # default (-ffp-contract=fast: only its C front end turns it off in ISO mode;
-# `a * b + c` at -O2 for x86-64-v3 compiles to vfmadd132sd), wherever its
-# optimiser finds the pattern, so the bytes of a result depend on the compiler
+# `a * b + c` at -O2 for x86-64-v3 compiles to vfmadd132sd; at -O1, without
+# -fexpensive-optimizations, it does not), wherever its optimiser finds the
+# pattern, so the bytes of a result depend on the compiler
 # and on the optimisation level of the code that computes it: the grasp, data
 # set and experiment libraries built at -O1 instead of -O3 generate another
 # data set. Hence one level for all the libraries, and the glue code's -O1
