@@ -15,11 +15,12 @@
 #include "nn/optimizer.h"
 #include "py_common.h"
 #include "py_dataset.h"
+#include "util/json_text.h"
 
 namespace grasptune::python {
 namespace {
 
-py::object JsonToPython(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
+py::object JsonToPython(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(DumpJson(j)); }
 
 struct PyModel {
   ModuleBank bank;

@@ -5,6 +5,7 @@
 #include "bank/bank_description.h"
 #include "bank/uncertainty.h"
 #include "hand/angles.h"
+#include "util/json_text.h"
 #include "util/version.h"
 
 namespace grasptune::api {
@@ -50,7 +51,7 @@ std::vector<std::string> Model::module_labels() const {
   return labels;
 }
 
-std::string Model::DescribeJson() const { return DescribeBank(impl_->bank).dump(2); }
+std::string Model::DescribeJson() const { return DumpJson(DescribeBank(impl_->bank), 2); }
 
 EstimateResult Model::Estimate(const std::uint8_t* images, std::size_t n, const EstimateSettings& settings) const {
   return Translate([&] {

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "bank/bank_training.h"
+#include "util/json_text.h"
 #include "util/version.h"
 
 namespace grasptune {
@@ -80,21 +81,21 @@ std::string DescribeBankText(const ModuleBank& bank, const std::string& source) 
   std::string out = fmt::format("model {}\n", source);
   out += fmt::format("  features: {}, {} components of {} pixels", fe.name(), fe.output_dim(), fe.input_dim());
   if (info.contains("image_width") && info.contains("image_height"))
-    out += fmt::format(" ({}x{} images)", info["image_width"].dump(), info["image_height"].dump());
+    out += fmt::format(" ({}x{} images)", DumpJson(info["image_width"]), DumpJson(info["image_height"]));
   out += '\n';
   if (info.contains("split")) {
     const nlohmann::json& split = info["split"];
     out += fmt::format("  split: {} actions per class for training/validation/test (seed {})\n", split.value("split", std::string("?")),
-                       split.value("seed", nlohmann::json()).dump());
+                       DumpJson(split.value("seed", nlohmann::json())));
     for (const char* part : {"train", "validation", "test"})
-      if (split.contains(part)) out += fmt::format("    {} actions: {}\n", part, split[part].dump());
+      if (split.contains(part)) out += fmt::format("    {} actions: {}\n", part, DumpJson(split[part]));
   }
-  if (info.contains("seed")) out += fmt::format("  seed: {}\n", info["seed"].dump());
+  if (info.contains("seed")) out += fmt::format("  seed: {}\n", DumpJson(info["seed"]));
   // The options that shape a model most, in one line each; `info --json`
   // has every one.
   auto field = [](const nlohmann::json& j, const char* key) {
     if (!j.is_object() || !j.contains(key)) return std::string("?");
-    return j[key].is_string() ? j[key].get<std::string>() : j[key].dump();
+    return j[key].is_string() ? j[key].get<std::string>() : DumpJson(j[key]);
   };
   if (info.contains("train_options")) {
     const nlohmann::json& t = info["train_options"];

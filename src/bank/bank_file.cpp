@@ -7,6 +7,7 @@
 #include "util/archive.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/json_text.h"
 #include "util/version.h"
 
 namespace grasptune {
@@ -23,7 +24,7 @@ std::string ModuleBank::SaveToBytes() const {
   ArchiveWriter w("system");
   w.I64("bank_format", kBankFormat);
   w.Str("grasptune_version", kVersion);
-  w.Str("info", info_.dump());
+  w.Str("info", DumpJson(info_));
   SaveFeatureExtractor(*extractor_, w);
   w.I64("modules", int64_t(modules_.size()));
   for (const auto& m : modules_) {
@@ -36,7 +37,7 @@ std::string ModuleBank::SaveToBytes() const {
     c.MatrixD("pose_max", m.pose_max);
     m.inverse.Save(c);
     m.forward.Save(c);
-    c.Str("selection", SelectionToJson(m.selection).dump());
+    c.Str("selection", DumpJson(SelectionToJson(m.selection)));
     w.Child("module", c);
   }
   return w.Bytes();
@@ -59,7 +60,7 @@ ModuleBank ModuleBank::LoadFromBytes(const std::string& bytes, const std::string
   r.Str("grasptune_version");  // informative only; the format number decides compatibility
   nlohmann::json info;
   try {
-    info = nlohmann::json::parse(r.Str("info"));
+    info = ParseJson(r.Str("info"));
   } catch (const nlohmann::json::exception& e) {
     Fail("model file '{}': its info record is not JSON ({})", source, e.what());
   }
@@ -85,7 +86,7 @@ ModuleBank ModuleBank::LoadFromBytes(const std::string& bytes, const std::string
       Fail("model file '{}': module {} has a {}x{} skip path for a {} -> {} MDN", source, m.key.Label(),
            m.skip.inputs(), m.skip.outputs(), m.inverse.inputs(), m.inverse.outputs());
     try {
-      m.selection = SelectionFromJson(nlohmann::json::parse(c.Str("selection")), c.source());
+      m.selection = SelectionFromJson(ParseJson(c.Str("selection")), c.source());
     } catch (const nlohmann::json::parse_error& e) {
       Fail("model file '{}': module {} selection is not JSON ({})", source, m.key.Label(), e.what());
     }

@@ -11,6 +11,7 @@
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/image.h"
+#include "util/json_text.h"
 #include "util/version.h"
 
 namespace grasptune {
@@ -131,7 +132,7 @@ void RunEstimate(const EstimateArgs& a) {
   }
   if (!a.csv.empty()) WriteFileAtomic(a.csv, csv);
   if (!a.json.empty())
-    WriteFileAtomic(a.json, nlohmann::json{{"version", kVersion}, {"model", a.model}, {"estimates", out}}.dump(2) + "\n");
+    WriteFileAtomic(a.json, DumpJson(nlohmann::json{{"version", kVersion}, {"model", a.model}, {"estimates", out}}, 2) + "\n");
   if (!a.render.empty()) {
     HandModel hand = HandModel::Load(a.hand.empty() ? HandModel::DefaultPath() : std::filesystem::path(a.hand));
     RenderOptions ro;

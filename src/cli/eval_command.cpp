@@ -10,6 +10,7 @@
 #include "experiments/results_files.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/json_text.h"
 #include "util/version.h"
 
 namespace grasptune {
@@ -47,7 +48,7 @@ void RunEval(const EvalArgs& a) {
                         {"rows", rows},
                         {"confusion", ConfusionToJson(ev.confusion)},
                         {"soft_temperature", a.soft > 0 ? nlohmann::json(a.soft) : nlohmann::json(nullptr)}};
-    WriteFileAtomic(a.json, j.dump(2) + "\n");
+    WriteFileAtomic(a.json, DumpJson(j, 2) + "\n");
     std::printf("eval: wrote %s\n", a.json.c_str());
   }
   if (!a.csv.empty()) {

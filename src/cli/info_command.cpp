@@ -6,6 +6,7 @@
 #include "bank/module_bank.h"
 #include "cli/cli.h"
 #include "util/atomic_file.h"
+#include "util/json_text.h"
 
 namespace grasptune {
 namespace {
@@ -18,12 +19,12 @@ void RunInfo(const InfoArgs& a) {
   if (!a.json.empty() && a.json != "-") CheckWritable(a.json, "JSON output");
   const ModuleBank bank = ModuleBank::Load(a.model);
   if (a.json == "-") {
-    std::printf("%s\n", DescribeBank(bank).dump(2).c_str());
+    std::printf("%s\n", DumpJson(DescribeBank(bank), 2).c_str());
     return;
   }
   std::fputs(DescribeBankText(bank, a.model).c_str(), stdout);
   if (!a.json.empty()) {
-    WriteFileAtomic(a.json, DescribeBank(bank).dump(2) + "\n");
+    WriteFileAtomic(a.json, DumpJson(DescribeBank(bank), 2) + "\n");
     std::printf("info: wrote %s\n", a.json.c_str());
   }
 }

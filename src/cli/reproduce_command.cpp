@@ -30,6 +30,7 @@
 #include "util/archive.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/json_text.h"
 #include "util/progress.h"
 #include "util/version.h"
 
@@ -67,7 +68,7 @@ ReproduceDataset LoadDataset(const std::string& name, const GenerateOptions& g, 
   const std::string json = keyed.ToJson();
   ReproduceDataset d;
   d.name = name;
-  d.options = nlohmann::json::parse(json);
+  d.options = ParseJson(json);
   d.views = g.azimuths_deg;
   d.classes = g.classes;
   const auto path = std::filesystem::path(a.cache) / fmt::format("{}-{:016x}.h5", name, Fnv1a64(json.data(), json.size()));
@@ -180,7 +181,7 @@ void RunReproduce(const ReproduceArgs& a) {
   long reused = 0, computed = 0;
   std::vector<ReproduceEntry> entries;
   for (const auto& d : datasets) {
-    const std::string dataset_key = d.options.dump();
+    const std::string dataset_key = DumpJson(d.options);
     for (const auto& spec : d.experiments) {
       std::vector<size_t> first(options.methods.size());
       for (size_t m = 0; m < options.methods.size(); ++m) {
@@ -318,7 +319,7 @@ void RunReproduce(const ReproduceArgs& a) {
                       {"features", options.features}, {"components", options.components},
                       {"kernel", ProjectionKernelName()},
                       {"datasets", jd},        {"experiments", je},      {"paper_departures", departures}};
-  WriteFileAtomic(std::filesystem::path(a.out) / "results.json", j.dump(1) + "\n");
+  WriteFileAtomic(std::filesystem::path(a.out) / "results.json", DumpJson(j, 1) + "\n");
   written.push_back("results.json");
   std::printf("\nreproduce: wrote %s and %zu predictions files into %s\n", fmt::format("{}", fmt::join(written, ", ")).c_str(),
               entries.size() * size_t(a.repeats), a.out.c_str());

@@ -7,6 +7,7 @@
 #include "dataset/generator.h"
 #include "grasp/grasp_class.h"
 #include "grasp/grasp_table_json.h"
+#include "util/json_text.h"
 
 namespace grasptune {
 
@@ -79,7 +80,7 @@ std::string GenerateOptions::ToJson() const {
       if (const GraspClass* g = grasp_table->Find(name, action.protocol)) defs.push_back(GraspClassToJson(*g));
     j["grasp_classes"] = defs;
   }
-  return j.dump();
+  return DumpJson(j);
 }
 
 std::string GenerateSummary::BriefReport() const {

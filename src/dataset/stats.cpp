@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "util/error.h"
+#include "util/json_text.h"
 
 namespace grasptune {
 
@@ -174,7 +175,7 @@ std::string DatasetStats::ToJson() const {
   j["classes"] = nlohmann::json::array();
   for (const auto& c : classes) j["classes"].push_back(ToJsonObject(c));
   j["overall"] = ToJsonObject(overall);
-  return j.dump(2) + "\n";
+  return DumpJson(j, 2) + "\n";
 }
 
 }  // namespace grasptune

@@ -9,6 +9,7 @@
 #include "features/pca.h"
 #include "bank/seeds.h"
 #include "util/error.h"
+#include "util/json_text.h"
 #include "util/progress.h"
 
 namespace grasptune {
@@ -166,7 +167,7 @@ ModuleBank TrainBank(const Dataset& data, const std::string& source, const BankS
 
   nlohmann::json dataset_options;
   try {
-    dataset_options = nlohmann::json::parse(data.generator_options_json);
+    dataset_options = ParseJson(data.generator_options_json);
   } catch (const nlohmann::json::exception&) {
     dataset_options = data.generator_options_json;  // keep it verbatim
   }

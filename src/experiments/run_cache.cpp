@@ -9,6 +9,7 @@
 #include "util/archive.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/json_text.h"
 #include "util/version.h"
 
 namespace grasptune {
@@ -50,7 +51,7 @@ std::string RunKeyJson(const RunKey& k, const ProtocolOptions& o) {
       {"quick", o.quick},
       {"features", o.features},
       {"components", o.components}};
-  return j.dump();
+  return DumpJson(j);
 }
 
 uint64_t RunKeyHash(const RunKey& k, const ProtocolOptions& o) {
@@ -81,7 +82,7 @@ std::string SerializeRun(const MethodRun& run) {
   w.Str("preset", run.method.preset);
   w.I64("repeat", run.repeat);
   w.U64("seed", run.seed);
-  w.Str("split", run.split.ToJson().dump());
+  w.Str("split", DumpJson(run.split.ToJson()));
   w.I64("selects", run.selects ? 1 : 0);
   w.F64("seconds", run.seconds);
   StrList(w, "notes", run.notes);
@@ -138,7 +139,7 @@ MethodRun DeserializeRun(const std::string& bytes, const std::string& source) {
   run.repeat = int(r.I64("repeat"));
   run.seed = r.U64("seed");
   try {
-    run.split = ActionSplit::FromJson(nlohmann::json::parse(r.Str("split")), source);
+    run.split = ActionSplit::FromJson(ParseJson(r.Str("split")), source);
   } catch (const nlohmann::json::exception& e) {
     Fail("{}: malformed split ({})", source, e.what());
   }

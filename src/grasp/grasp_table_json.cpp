@@ -11,6 +11,7 @@
 
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/json_text.h"
 
 namespace grasptune {
 
@@ -238,7 +239,7 @@ std::pair<size_t, size_t> LineColumn(const std::string& text, size_t pos) {
 GraspTable ParseGraspTable(const std::string& text, const std::string& source) {
   json j;
   try {
-    j = json::parse(text);
+    j = ParseJson(text);
   } catch (const json::parse_error& e) {
     // e.byte is 1-based: the byte after the last one read.
     const auto [line, column] = LineColumn(text, e.byte > 0 ? e.byte - 1 : 0);
@@ -257,7 +258,7 @@ GraspTable ParseGraspTable(const std::string& text, const std::string& source) {
   auto format = j.find("format");
   if (format == j.end()) Fail("grasp table {}: field \"format\": missing (required; this grasptune reads {})", source, kFormat);
   if (!format->is_number_integer() || format->get<long long>() != kFormat)
-    Fail("grasp table {}: field \"format\": expected {}, got {}", source, kFormat, format->dump());
+    Fail("grasp table {}: field \"format\": expected {}, got {}", source, kFormat, DumpJson(*format));
   if (auto notes = j.find("notes"); notes != j.end() && !notes->is_string())
     Fail("grasp table {}: field \"notes\": expected a string, got {}", source, notes->type_name());
   if (!j.contains("varied") && !j.contains("paper"))

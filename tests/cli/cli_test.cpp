@@ -11,6 +11,7 @@
 #include "dataset/dataset.h"
 #include "util/atomic_file.h"
 #include "util/image.h"
+#include "util/json_text.h"
 #include "hand/angles.h"
 
 namespace grasptune {
@@ -57,19 +58,19 @@ TEST(GenerateCommand, WritesTheRequestedSet) {
   EXPECT_EQ(d.width, 24);
   EXPECT_EQ(d.height, 33);
   EXPECT_EQ(d.class_names, (std::vector<std::string>{"PG", "WH"}));
-  EXPECT_EQ(nlohmann::json::parse(d.generator_options_json)["frames"].get<int>(), 8);
+  EXPECT_EQ(ParseJson(d.generator_options_json)["frames"].get<int>(), 8);
 }
 
 TEST(GenerateCommand, DatasetPicksTheProtocolAndOptionsOverrideIt) {
   // Default: the paper protocol, one pen cup and one tennis ball.
   const Dataset paper = ReadDataset(SharedSet());
-  EXPECT_EQ(nlohmann::json::parse(paper.generator_options_json)["dataset"].get<std::string>(), "paper");
+  EXPECT_EQ(ParseJson(paper.generator_options_json)["dataset"].get<std::string>(), "paper");
   ASSERT_EQ(paper.objects.size(), 4u);
   for (const ActionObject& o : paper.objects) EXPECT_EQ(o.size_mm, o.grasp_class == 0 ? 80.f : 67.f);
   const fs::path varied = Dir() / "varied.h5";
   ASSERT_EQ(RunArgs(Generate(varied, {"--dataset", "varied", "--noise-deg", "2"})), 0);
   const Dataset v = ReadDataset(varied);
-  const auto j = nlohmann::json::parse(v.generator_options_json);
+  const auto j = ParseJson(v.generator_options_json);
   EXPECT_EQ(j["dataset"].get<std::string>(), "varied");
   EXPECT_EQ(j["sensor_noise_deg"].get<int>(), 2);
   EXPECT_EQ(j["actions"].get<int>(), 2);
@@ -124,7 +125,7 @@ TEST(PreviewCommand, BadInputIsAnError) {
 TEST(StatsCommand, WritesJson) {
   const fs::path json = Dir() / "stats.json";
   ASSERT_EQ(RunArgs({"stats", SharedSet().string(), "--json", json.string()}), 0);
-  auto j = nlohmann::json::parse(ReadFile(json, "stats"));
+  auto j = ParseJson(ReadFile(json, "stats"));
   EXPECT_EQ(j["overall"]["actions"].get<int>(), 4);
   EXPECT_EQ(j["classes"].size(), 2u);
   const double share = j["overall"]["pc12_share"];
@@ -203,7 +204,7 @@ TEST(EstimateCommand, JsonUncertaintyAndInfo) {
             0);
   EXPECT_EQ(RunArgs({"estimate", model.string(), data.string(), "--mixture"}), 1);  // needs --json
   ASSERT_EQ(RunArgs({"estimate", model.string(), data.string(), "--json", json.string(), "--mixture"}), 0);
-  const auto rows = nlohmann::json::parse(ReadFile(json, "json"))["estimates"];
+  const auto rows = ParseJson(ReadFile(json, "json"))["estimates"];
   ASSERT_EQ(rows.size(), 48u);
   for (const auto& row : rows) {
     const auto& kernels = row["mixture"];
@@ -226,7 +227,7 @@ TEST(EstimateCommand, JsonUncertaintyAndInfo) {
     }
   }
   ASSERT_EQ(RunArgs({"info", model.string(), "--json", info.string()}), 0);
-  const auto d = nlohmann::json::parse(ReadFile(info, "json"));
+  const auto d = ParseJson(ReadFile(info, "json"));
   ASSERT_EQ(d["modules"].size(), 2u);
   EXPECT_EQ(d["modules"][0]["label"].get<std::string>(), "PG@0");
   EXPECT_EQ(d["modules"][1]["mdn"]["kernels"].get<int>(), 4);

@@ -9,6 +9,7 @@
 #include "dataset/generator.h"
 #include "grasp/grasp_table_json.h"
 #include "util/error.h"
+#include "util/json_text.h"
 #include "test_paths.h"
 
 namespace grasptune {
@@ -51,14 +52,14 @@ TEST(GraspTableGenerate, UserClassGeneratesAndIsRecorded) {
   const Dataset d = GenerateDataset(o);
   EXPECT_EQ(d.class_names, (std::vector<std::string>{"PG", "TP"}));
   EXPECT_EQ(d.size(), 2u * 2 * 2 * 5);
-  const auto j = nlohmann::json::parse(d.generator_options_json);
+  const auto j = ParseJson(d.generator_options_json);
   ASSERT_TRUE(j.contains("grasp_classes")) << d.generator_options_json;
   ASSERT_EQ(j["grasp_classes"].size(), 2u);
   EXPECT_EQ(j["grasp_classes"][1]["name"].get<std::string>(), "TP");
   EXPECT_EQ(j["grasp_classes"][1]["min_size_mm"].get<double>(), 20.0);
   // The stored definitions are a table file of their own: they parse back.
   const GraspTable back =
-      ParseGraspTable(nlohmann::json({{"format", 1}, {"varied", j["grasp_classes"]}}).dump(), "stored");
+      ParseGraspTable(DumpJson(nlohmann::json({{"format", 1}, {"varied", j["grasp_classes"]}})), "stored");
   EXPECT_EQ(back.varied[1].contact_digits, o.grasp_table->Get("TP", GraspProtocol::kVaried).contact_digits);
 
   // Same bytes whatever the thread count; PG as without the table.
@@ -86,7 +87,7 @@ TEST(GraspTableGenerate, ReplacedClassChangesTheData) {
   GenerateOptions o = Small({"PG"});
   const Dataset before = GenerateDataset(o);
   o.grasp_table = std::make_shared<const GraspTable>(MergeGraspTables(
-      BuiltinGraspTable(), ParseGraspTable(nlohmann::json({{"format", 1}, {"varied", {pg}}}).dump(), "pg.json")));
+      BuiltinGraspTable(), ParseGraspTable(DumpJson(nlohmann::json({{"format", 1}, {"varied", {pg}}})), "pg.json")));
   const Dataset after = GenerateDataset(o);
   EXPECT_NE(before.joints, after.joints);
   ASSERT_EQ(after.objects.size(), 2u);

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "util/error.h"
+#include "util/json_text.h"
 #include "util/linalg.h"
 
 namespace grasptune {
@@ -98,7 +99,7 @@ TEST(DatasetStats, SynergiesAndPeakTiming) {
   EXPECT_NEAR(s.classes[0].peak_aperture_mm_mean, 100, 1e-9);
   EXPECT_EQ(s.overall.actions, 60);
   EXPECT_NEAR(s.overall.peak_mean, 0.7, 1e-12);
-  auto j = nlohmann::json::parse(s.ToJson());
+  auto j = ParseJson(s.ToJson());
   EXPECT_EQ(j["overall"]["actions"].get<int>(), 60);
   EXPECT_EQ(j["classes"][1]["name"].get<std::string>(), "WH");
   EXPECT_NE(s.Table().find("PG"), std::string::npos);

@@ -7,6 +7,7 @@
 
 #include "util/error.h"
 #include "util/atomic_file.h"
+#include "util/json_text.h"
 
 namespace grasptune {
 namespace {
@@ -48,12 +49,12 @@ TEST(ResultsFiles, MetricsRecomputedFromCsvAgreeWithJson) {
   ASSERT_EQ(again.size(), rows.size());
   for (size_t i = 0; i < rows.size(); ++i) {
     nlohmann::json a = GroupToJson("DV-TEST-1", rows[i]), b = GroupToJson("DV-TEST-1", again[i]);
-    EXPECT_EQ(a["frames"].dump(), b["frames"].dump());
+    EXPECT_EQ(DumpJson(a["frames"]), DumpJson(b["frames"]));
     EXPECT_NEAR(a["rms"].get<double>(), b["rms"].get<double>(), 1e-9);
     EXPECT_NEAR(a["enorm_mean"].get<double>(), b["enorm_mean"].get<double>(), 1e-7);
     EXPECT_NEAR(a["enorm_std"].get<double>(), b["enorm_std"].get<double>(), 1e-7);
-    EXPECT_EQ(a["esel_pct"].dump(), b["esel_pct"].dump());
-    EXPECT_EQ(a["paper"]["rms"].dump(), b["paper"]["rms"].dump());
+    EXPECT_EQ(DumpJson(a["esel_pct"]), DumpJson(b["esel_pct"]));
+    EXPECT_EQ(DumpJson(a["paper"]["rms"]), DumpJson(b["paper"]["rms"]));
   }
   EXPECT_TRUE(GroupToJson("DV-TEST-1", rows[2])["esel_pct"].is_null());  // view 20: no module
   EXPECT_NEAR(GroupToJson("DV-TEST-1", rows[1])["paper"]["rms"].get<double>(), 0.02, 1e-12);  // Table 5, 0 deg

@@ -10,6 +10,7 @@
 #include "grasp/action.h"
 #include "grasp/grasp_table_json.h"
 #include "util/error.h"
+#include "util/json_text.h"
 #include "../hand/hand_test_util.h"
 #include "test_paths.h"
 
@@ -136,7 +137,7 @@ TEST(GraspTable, ClassJsonRoundTripsExactly) {
     nlohmann::json list = nlohmann::json::array();
     for (const GraspClass& g : GraspClasses(p)) list.push_back(GraspClassToJson(g));
     const nlohmann::json file = {{"format", 1}, {GraspProtocolToString(p), list}};
-    const GraspTable back = ParseGraspTable(file.dump(), "round-trip.json");
+    const GraspTable back = ParseGraspTable(DumpJson(file), "round-trip.json");
     ASSERT_EQ(back.Classes(p).size(), GraspClasses(p).size());
     for (size_t i = 0; i < back.Classes(p).size(); ++i) ExpectSameClass(back.Classes(p)[i], GraspClasses(p)[i]);
   }
@@ -183,7 +184,7 @@ TEST(GraspTable, UserClassReplacesTheBuiltinOfTheSameName) {
   pg["max_size_mm"] = 50;
   pg["description"] = "a bigger PG";
   const nlohmann::json file = {{"format", 1}, {"varied", {pg}}};
-  const GraspTable t = MergeGraspTables(BuiltinGraspTable(), ParseGraspTable(file.dump(), "big-pg.json"));
+  const GraspTable t = MergeGraspTables(BuiltinGraspTable(), ParseGraspTable(DumpJson(file), "big-pg.json"));
   ASSERT_EQ(t.varied.size(), GraspClasses().size());  // replaced, not added
   EXPECT_EQ(t.varied[0].name, "PG");                   // in its place
   EXPECT_EQ(t.varied[0].min_size_mm, 40);
@@ -207,7 +208,7 @@ TEST(GraspTable, ArrayPostureEqualsTheObjectForm) {
   nlohmann::json open = nlohmann::json::array();
   for (auto name : AngleNames()) open.push_back(pg["open"][std::string(name)]);
   pg["open"] = open;
-  const GraspTable t = ParseGraspTable(nlohmann::json({{"format", 1}, {"varied", {pg}}}).dump(), "a.json");
+  const GraspTable t = ParseGraspTable(DumpJson(nlohmann::json({{"format", 1}, {"varied", {pg}}})), "a.json");
   ExpectAngles(t.varied[0].open, FindGraspClass("PG").open, "array form");
 }
 

@@ -7,6 +7,7 @@
 
 #include "grasp/grasp_table_json.h"
 #include "util/error.h"
+#include "util/json_text.h"
 
 namespace grasptune {
 namespace {
@@ -38,7 +39,7 @@ std::string ErrorOf(const std::string& text, const std::string& source = "my.jso
 std::string ClassError(const std::function<void(json&)>& edit, const char* list = "varied") {
   json g = Tripod();
   edit(g);
-  return ErrorOf(json({{"format", 1}, {list, {g}}}).dump());
+  return ErrorOf(DumpJson(json({{"format", 1}, {list, {g}}})));
 }
 
 #define EXPECT_HAS(msg, part) EXPECT_NE((msg).find(part), std::string::npos) << "\"" << (msg) << "\" lacks " << (part)
@@ -129,7 +130,7 @@ TEST(GraspTableValidation, TheNameItselfIsChecked) {
 TEST(GraspTableValidation, NonFiniteAngle) {
   json g = Tripod();
   g["open"] = std::vector<double>(16, 0.0);
-  std::string text = json({{"format", 1}, {"varied", {g}}}).dump();
+  std::string text = DumpJson(json({{"format", 1}, {"varied", {g}}}));
   // 1e999 overflows a double: not a usable angle.
   const std::string zeros = "[0.0,0.0,0.0,";
   const size_t at = text.find(zeros);
@@ -151,7 +152,7 @@ TEST(GraspTableValidation, PaperClassesGraspOneObject) {
   // The same entry with one size is a valid paper class.
   json g = Tripod();
   g["max_size_mm"] = 20;
-  const GraspTable t = ParseGraspTable(json({{"format", 1}, {"paper", {g}}}).dump(), "my.json");
+  const GraspTable t = ParseGraspTable(DumpJson(json({{"format", 1}, {"paper", {g}}})), "my.json");
   ASSERT_EQ(t.paper.size(), 1u);
   EXPECT_TRUE(t.varied.empty());
 }
@@ -159,12 +160,12 @@ TEST(GraspTableValidation, PaperClassesGraspOneObject) {
 TEST(GraspTableValidation, DuplicateNamesInOneFile) {
   json a = Tripod(), b = Tripod();
   b["min_size_mm"] = 25;
-  const std::string msg = ErrorOf(json({{"format", 1}, {"varied", {a, Tripod(), b}}}).dump());
+  const std::string msg = ErrorOf(DumpJson(json({{"format", 1}, {"varied", {a, Tripod(), b}}})));
   ExpectNames(msg, "class \"TP\" (varied entry 1)", "name");
   EXPECT_HAS(msg, "duplicate of varied entry 0");
   // The same name in both protocols' lists is fine (as PG and WH are built in).
   a["max_size_mm"] = 20;
-  EXPECT_NO_THROW(ParseGraspTable(json({{"format", 1}, {"varied", {Tripod()}}, {"paper", {a}}}).dump(), "my.json"));
+  EXPECT_NO_THROW(ParseGraspTable(DumpJson(json({{"format", 1}, {"varied", {Tripod()}}, {"paper", {a}}})), "my.json"));
 }
 
 TEST(GraspTableValidation, FileLevelMistakes) {
@@ -174,17 +175,17 @@ TEST(GraspTableValidation, FileLevelMistakes) {
   EXPECT_HAS(msg, "grasp table my.json: not valid JSON at line 1");
   msg = ErrorOf("[1, 2]");
   EXPECT_HAS(msg, "grasp table my.json: expected a JSON object, got array");
-  msg = ErrorOf(json({{"varied", {Tripod()}}}).dump());
+  msg = ErrorOf(DumpJson(json({{"varied", {Tripod()}}})));
   EXPECT_HAS(msg, "field \"format\": missing");
-  msg = ErrorOf(json({{"format", 2}, {"varied", {Tripod()}}}).dump());
+  msg = ErrorOf(DumpJson(json({{"format", 2}, {"varied", {Tripod()}}})));
   EXPECT_HAS(msg, "field \"format\": expected 1, got 2");
-  msg = ErrorOf(json({{"format", 1}, {"varied", {Tripod()}}, {"classes", 1}}).dump());
+  msg = ErrorOf(DumpJson(json({{"format", 1}, {"varied", {Tripod()}}, {"classes", 1}})));
   EXPECT_HAS(msg, "unknown top-level field \"classes\"");
-  msg = ErrorOf(json({{"format", 1}}).dump());
+  msg = ErrorOf(DumpJson(json({{"format", 1}})));
   EXPECT_HAS(msg, "no classes");
-  msg = ErrorOf(json({{"format", 1}, {"varied", Tripod()}}).dump());
+  msg = ErrorOf(DumpJson(json({{"format", 1}, {"varied", Tripod()}})));
   EXPECT_HAS(msg, "field \"varied\": expected an array of classes, got object");
-  msg = ErrorOf(json({{"format", 1}, {"paper", {1}}}).dump());
+  msg = ErrorOf(DumpJson(json({{"format", 1}, {"paper", {1}}})));
   EXPECT_HAS(msg, "grasp table my.json: class (paper entry 0): expected an object, got number");
 }
 
