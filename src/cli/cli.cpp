@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <CLI/CLI.hpp>
+
 #include "features/feature_extractor.h"
 #include "util/error.h"
 #include "util/interrupt.h"

@@ -1,10 +1,18 @@
 #pragma once
 // The `grasptune` command line. Each subcommand lives in its own file and
 // registers itself on the top-level CLI11 app through an Add*Command function.
-#include <CLI/CLI.hpp>
-#include <functional>
+//
+// CLI11's header is included by the command files, not here: the CLI's tests
+// include this header for the parsers below and need none of CLI11.
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "cli/run_cli.h"
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace grasptune {
 

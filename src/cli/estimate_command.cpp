@@ -1,6 +1,7 @@
 // grasptune estimate: joint angles, grasp class and viewpoint of new images.
 #include <cstdio>
 
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "bank/module_bank.h"

@@ -2,6 +2,7 @@
 // stored in it.
 #include <cstdio>
 
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "features/projection_kernel_choice.h"

@@ -1,6 +1,8 @@
 // grasptune generate: the synthetic data set as an HDF5 file.
 #include <cstdio>
 
+#include <CLI/CLI.hpp>
+
 #include "cli/cli.h"
 #include "dataset/dataset_presets.h"
 #include "dataset/generator.h"

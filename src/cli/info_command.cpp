@@ -2,6 +2,8 @@
 // training, the features, the split, the data set it was trained on).
 #include <cstdio>
 
+#include <CLI/CLI.hpp>
+
 #include "bank/bank_description.h"
 #include "bank/module_bank.h"
 #include "cli/cli.h"

@@ -1,6 +1,8 @@
 // grasptune preview: a labelled PNG contact sheet of a data set's frames.
 #include <cstdio>
 
+#include <CLI/CLI.hpp>
+
 #include "cli/cli.h"
 #include "cli/contact_sheet.h"
 #include "dataset/dataset.h"

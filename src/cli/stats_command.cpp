@@ -1,6 +1,8 @@
 // grasptune stats: do the data set's actions look like human grasping?
 #include <cstdio>
 
+#include <CLI/CLI.hpp>
+
 #include "cli/cli.h"
 #include "dataset/dataset.h"
 #include "dataset/stats.h"

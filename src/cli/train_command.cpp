@@ -2,6 +2,8 @@
 // data set, with the paper's model selection, saved as one model file.
 #include <cstdio>
 
+#include <CLI/CLI.hpp>
+
 #include "cli/cli.h"
 #include "experiments/presets.h"
 #include "dataset/dataset.h"
