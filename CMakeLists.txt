@@ -254,12 +254,20 @@ function(grasptune_module name)
     grasptune_glue_code(test_${name})
     target_link_libraries(test_${name} PRIVATE gt_${name} gt_cpu_check GTest::gtest GTest::gtest_main grasptune_warnings)
     gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60
-      PROPERTIES ENVIRONMENT "GRASPTUNE_HAND=${CMAKE_SOURCE_DIR}/data/hand/right.glb" LABELS ${name})
+      PROPERTIES ENVIRONMENT "GRASPTUNE_HAND=${CMAKE_SOURCE_DIR}/data/hand/right.glb"
+                 ENVIRONMENT_MODIFICATION "${GT_TEST_ENV_MODIFICATION}" LABELS ${name})
   endif()
 endfunction()
 
 include(GoogleTest)
 enable_testing()
+# Every test runs with OpenMP's idle threads asleep, not spinning: ctest -j
+# runs as many tests as there are cores, most of them with a thread per core,
+# and threads spinning while they wait took the cores from the other tests.
+# A fresh clone's tests (make test, 2 cores): 25.8-28.6 s against 33.4-35.0 s.
+# Results do not depend on it. (A property of its own: gtest_discover_tests
+# cannot pass a second variable in ENVIRONMENT.)
+set(GT_TEST_ENV_MODIFICATION "OMP_WAIT_POLICY=set:passive")
 
 # The Python module is made first: Ninja (1.11, Debian's) starts the jobs that
 # are ready in the order build.ninja lists them, which is the order the
@@ -403,6 +411,11 @@ set_tests_properties(cli_grasp_table PROPERTIES TIMEOUT 300)
 # none of them is left running alone at the end of `ctest -j`.
 set_tests_properties(cli_interrupt_and_reuse PROPERTIES COST 100)
 set_tests_properties(cli_grasp_table reproduce_small PROPERTIES COST 50)
+set_tests_properties(reproduce_small check_results cli_interrupt_and_reuse cli_grasp_table PROPERTIES
+                     ENVIRONMENT_MODIFICATION "${GT_TEST_ENV_MODIFICATION}")
+if(GRASPTUNE_TESTS)
+  set_tests_properties(installed_consumer PROPERTIES ENVIRONMENT_MODIFICATION "${GT_TEST_ENV_MODIFICATION}")
+endif()
 
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*_bench.cpp)
 if(bench_srcs AND GRASPTUNE_TESTS)
