@@ -13,6 +13,7 @@
 #include "experiments/baseline.h"
 #include "experiments/presets.h"
 #include "util/error.h"
+#include "util/json_text.h"
 
 namespace grasptune {
 namespace {
@@ -101,7 +102,7 @@ TEST(Protocol, TestFramesComeOnlyFromTestActionsAndEachIsPredictedOncePerMethod)
           EXPECT_TRUE(p.estimate.allFinite());
         }
         // The same split for every method of a repeat.
-        EXPECT_EQ(run.split.ToJson(), split.ToJson());
+        EXPECT_EQ(DumpJson(run.split.ToJson()), DumpJson(split.ToJson()));
         int frames = 0;
         for (const auto& g : run.groups) frames += g.frames;
         EXPECT_EQ(frames, int(want.size()));
@@ -138,7 +139,7 @@ TEST(Protocol, RepeatsUseDifferentSplitsAndSeeds) {
     const auto& a = f.runs[e][0].front();
     const auto& b = f.runs[e][1].front();
     EXPECT_NE(a.seed, b.seed);
-    EXPECT_NE(a.split.ToJson()["train"], b.split.ToJson()["train"]) << f.specs[e].name;
+    EXPECT_NE(DumpJson(a.split.ToJson()["train"]), DumpJson(b.split.ToJson()["train"])) << f.specs[e].name;
   }
   EXPECT_EQ(RepeatSeed(7, 0), 7u);
 }
@@ -200,7 +201,7 @@ TEST(Presets, PaperSwitchesOffEveryDeparture) {
   for (const auto& d : PaperDepartures()) {
     BankTrainOptions o = best;
     d.revert(o);
-    EXPECT_NE(o.ToJson(), best.ToJson()) << d.name;
+    EXPECT_NE(DumpJson(o.ToJson()), DumpJson(best.ToJson())) << d.name;
   }
   EXPECT_THROW(BankPreset("fancy"), Error);
 }
@@ -213,8 +214,8 @@ TEST(Presets, AblationPresetsSwitchOffOneDepartureEach) {
     ASSERT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
     BankTrainOptions expected = best;
     d.revert(expected);
-    EXPECT_EQ(BankPreset(name).ToJson(), expected.ToJson()) << name;
-    EXPECT_NE(BankPreset(name).ToJson(), best.ToJson()) << name;
+    EXPECT_EQ(DumpJson(BankPreset(name).ToJson()), DumpJson(expected.ToJson())) << name;
+    EXPECT_NE(DumpJson(BankPreset(name).ToJson()), DumpJson(best.ToJson())) << name;
   }
   EXPECT_EQ(BankPreset("no-mdn-linear-skip").mdn_skip, SkipPath::kNone);
   EXPECT_THROW(BankPreset("no-such-departure"), Error);

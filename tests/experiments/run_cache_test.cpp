@@ -13,6 +13,7 @@
 #include "dataset/generator.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/json_text.h"
 
 namespace grasptune {
 namespace {
@@ -64,7 +65,7 @@ TEST(RunCache, ARunReadBackIsTheRunWritten) {
     EXPECT_EQ(back.method, run.method);
     EXPECT_EQ(back.repeat, run.repeat);
     EXPECT_EQ(back.seed, run.seed);
-    EXPECT_EQ(back.split.ToJson(), run.split.ToJson());
+    EXPECT_EQ(DumpJson(back.split.ToJson()), DumpJson(run.split.ToJson()));
     EXPECT_EQ(back.rows, run.rows);
     EXPECT_EQ(back.selects, run.selects);
     EXPECT_EQ(back.notes, run.notes);

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "util/error.h"
+#include "util/json_text.h"
 
 namespace grasptune {
 namespace {
@@ -33,7 +34,7 @@ TEST(Split, SeedDeterminesSplitAndClassesAreIndependent) {
   ActionSplit b = MakeSplit({{"PG", 20}, {"WH", 20}}, SplitOptions{}, 7);
   ActionSplit c = MakeSplit({{"PG", 20}, {"WH", 20}}, SplitOptions{}, 8);
   ActionSplit only_pg = MakeSplit({{"PG", 20}}, SplitOptions{}, 7);
-  EXPECT_EQ(a.ToJson(), b.ToJson());
+  EXPECT_EQ(DumpJson(a.ToJson()), DumpJson(b.ToJson()));
   EXPECT_NE(a.train.at("PG"), c.train.at("PG"));
   EXPECT_EQ(a.train.at("PG"), only_pg.train.at("PG"));
   EXPECT_NE(a.train.at("PG"), a.train.at("WH"));  // not one shuffle for all classes
