@@ -266,7 +266,7 @@ enable_testing()
 # and threads spinning while they wait took the cores from the other tests.
 # A fresh clone's tests (make test, 2 cores): 25.8-28.6 s against 33.4-35.0 s.
 # Results do not depend on it. (A property of its own: gtest_discover_tests
-# cannot pass a second variable in ENVIRONMENT.)
+# cannot pass a second variable in ENVIRONMENT.) Set on every test below.
 set(GT_TEST_ENV_MODIFICATION "OMP_WAIT_POLICY=set:passive")
 
 # The Python module is made first: Ninja (1.11, Debian's) starts the jobs that
@@ -411,11 +411,10 @@ set_tests_properties(cli_grasp_table PROPERTIES TIMEOUT 300)
 # none of them is left running alone at the end of `ctest -j`.
 set_tests_properties(cli_interrupt_and_reuse PROPERTIES COST 100)
 set_tests_properties(cli_grasp_table reproduce_small PROPERTIES COST 50)
-set_tests_properties(reproduce_small check_results cli_interrupt_and_reuse cli_grasp_table PROPERTIES
-                     ENVIRONMENT_MODIFICATION "${GT_TEST_ENV_MODIFICATION}")
-if(GRASPTUNE_TESTS)
-  set_tests_properties(installed_consumer PROPERTIES ENVIRONMENT_MODIFICATION "${GT_TEST_ENV_MODIFICATION}")
-endif()
+# Every test added here (the scripts, the Python tests) gets the test
+# environment above; the GoogleTest cases get it through gtest_discover_tests.
+get_property(gt_script_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${gt_script_tests} PROPERTIES ENVIRONMENT_MODIFICATION "${GT_TEST_ENV_MODIFICATION}")
 
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*_bench.cpp)
 if(bench_srcs AND GRASPTUNE_TESTS)

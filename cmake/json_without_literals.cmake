@@ -2,9 +2,9 @@
 # operator""_json and operator""_json_pointer. Their bodies call
 # json::parse(const char*, const char*), and GCC instantiates all that it
 # needs (the whole parser) at the end of every unit that includes the header,
-# whether the unit uses the literals or not: with the precompiled header an
-# empty unit took 1.02 s with json.hpp and 0.42 s without the literals, and
-# a cold build has about 25 such units. grasptune uses neither literal, so
+# whether the unit uses the literals or not: with the libraries' precompiled
+# header an empty unit took 1.25 s with json.hpp and 0.66 s without the
+# literals (median of 8, alternating), and a cold build has about 25 units. grasptune uses neither literal, so
 # its code reads the package's header through a copy without them, made here
 # in the build folder; everything else of the package (json_fwd.hpp and the
 # detail/ headers the copy includes) is read where it is installed.

@@ -30,7 +30,6 @@ if(GRASPTUNE_TESTS)
   add_test(NAME python_tests
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
   set_tests_properties(python_tests PROPERTIES TIMEOUT 600 COST 80
-    ENVIRONMENT_MODIFICATION "${GT_TEST_ENV_MODIFICATION}"
     ENVIRONMENT "PYTHONPATH=${GT_PYTHON_DIR};GRASPTUNE_CLI=$<TARGET_FILE:grasptune>;GRASPTUNE_HAND=${CMAKE_SOURCE_DIR}/data/hand/right.glb;${GT_SANITIZE_PYTHON_ENV}")
 endif()
 
