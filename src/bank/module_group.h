@@ -44,10 +44,13 @@ class ModuleGroup {
   // error to errors + i * error_stride + j.
   void Evaluate(const float* features, int n, float* poses, int pose_stride, float* errors, int error_stride,
                 GroupScratch& s) const;
-  // The same with portable code instead of the CPU's vectors (for tests:
-  // the bytes are the same).
-  void EvaluatePortable(const float* features, int n, float* poses, int pose_stride, float* errors,
-                        int error_stride, GroupScratch& s) const;
+  // Evaluate in the given lanes (bank/lanes.h): Evaluate is
+  // EvaluateIn<lanes::FastLanes>. Defined in bank/module_group_run.h, which
+  // a caller of other lanes includes (the tests run lanes::PortableLanes,
+  // whose bytes are the same).
+  template <class Lanes>
+  void EvaluateIn(const float* features, int n, float* poses, int pose_stride, float* errors, int error_stride,
+                  GroupScratch& s) const;
 
  private:
   // S passes from pass i on (a pass: one sample, or samples_per_pass()
@@ -62,9 +65,6 @@ class ModuleGroup {
   template <class Lanes, bool kPacked>
   void Run(const float* features, int n, float* poses, int pose_stride, float* errors, int error_stride,
            GroupScratch& s) const;
-  template <class Lanes>
-  void Dispatch(const float* features, int n, float* poses, int pose_stride, float* errors, int error_stride,
-                GroupScratch& s) const;
   int size_ = 0, dims_ = 0, hidden_ = 0, kernels_ = 0, forward_hidden_ = 0;
   int width_ = kMaxModules;  // lanes per sample (w above)
   bool skip_ = false, clamp_ = false;

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <random>
 
+#include "bank/module_group_run.h"
 #include "random_module.h"
 #include "util/error.h"
 
@@ -64,7 +65,7 @@ void ExpectGroupMatchesReference(const Shape& shape, int modules, uint64_t seed,
   for (bool portable : {false, true}) {
     RowMatrixF poses = RowMatrixF::Constant(n, stride, -7.0f), err = RowMatrixF::Constant(n, modules, -7.0f);
     if (portable)
-      group.EvaluatePortable(x.data(), n, poses.data(), stride, err.data(), modules, gs);
+      group.EvaluateIn<lanes::PortableLanes>(x.data(), n, poses.data(), stride, err.data(), modules, gs);
     else
       group.Evaluate(x.data(), n, poses.data(), stride, err.data(), modules, gs);
     EXPECT_TRUE(SameBits(poses.data(), ref_poses.data(), poses.size())) << "poses, portable=" << portable;
