@@ -70,6 +70,7 @@ ReproduceDataset LoadDataset(const std::string& name, const GenerateOptions& g, 
   ReproduceDataset d;
   d.name = name;
   d.options = ParseJson(json);
+  d.options_json = json;
   d.views = g.azimuths_deg;
   d.classes = g.classes;
   const auto path = std::filesystem::path(a.cache) / fmt::format("{}-{:016x}.h5", name, Fnv1a64(json.data(), json.size()));
@@ -182,7 +183,7 @@ void RunReproduce(const ReproduceArgs& a) {
   long reused = 0, computed = 0;
   std::vector<ReproduceEntry> entries;
   for (const auto& d : datasets) {
-    const std::string dataset_key = DumpJson(d.options);
+    const std::string& dataset_key = d.options_json;
     for (const auto& spec : d.experiments) {
       std::vector<size_t> first(options.methods.size());
       for (size_t m = 0; m < options.methods.size(); ++m) {

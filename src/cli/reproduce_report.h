@@ -19,6 +19,7 @@ namespace grasptune {
 struct ReproduceDataset {
   std::string name, file, note;
   nlohmann::json options;  // the generator options
+  std::string options_json;  // the same as text (GenerateOptions::ToJson): the key of its runs in the cache
   std::vector<double> views;
   std::vector<std::string> classes;
   std::vector<ExperimentSpec> experiments;  // the experiments run on it
