@@ -77,6 +77,7 @@ struct ExperimentGroup {
   int frames = 0;
   double rms = 0, enorm_mean = 0;
   double esel_pct = -1;  // -1 where E_SEL does not apply
+  double mae_deg = 0;    // mean absolute angle error over frames and the 16 angles
 };
 struct ExperimentReport {
   std::string name;

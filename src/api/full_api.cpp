@@ -114,7 +114,8 @@ ExperimentReport RunExperiment(const DataSet& data, const std::string& name, con
       report.name = name;
       report.seconds = r.seconds;
       for (const GroupMetrics& g : r.eval.groups)
-        report.groups.push_back({g.grasp_class, g.view, g.frames, g.rms, g.enorm_mean, g.esel_pct.value_or(-1)});
+        report.groups.push_back({g.grasp_class, g.view, g.frames, g.rms, g.enorm_mean, g.esel_pct.value_or(-1),
+                                 g.mae_deg});
       return report;
     }
     Fail("unknown experiment '{}' for views and classes given (known: {})", name, known);

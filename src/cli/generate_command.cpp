@@ -24,6 +24,8 @@ struct GenerateArgs {
   std::string size = "98x135";
   std::string output;
   std::string grasp_table;
+  std::string scatter = "synergy";
+  std::string view_plan = "grid";
   bool quiet = false;
 };
 
@@ -51,6 +53,11 @@ GenerateOptions Resolve(const CLI::App& cmd, const GenerateArgs& args, const Gen
   if (has("--hand")) o.hand_path = given.hand_path;
   if (has("--threads")) o.threads = given.threads;
   if (has("--noise-deg")) o.action.sensor_noise_deg = given.action.sensor_noise_deg;
+  if (has("--scatter")) o.action.scatter_model = StringToScatterModel(args.scatter);
+  if (has("--view-plan")) o.view_plan = StringToViewPlan(args.view_plan);
+  if (has("--view-jitter-deg")) o.view_jitter_deg = given.view_jitter_deg;
+  if (has("--random-views")) o.random_views = given.random_views;
+  if (has("--view-margin-deg")) o.view_margin_deg = given.view_margin_deg;
   if (has("--supersample")) o.render.supersample = given.render.supersample;
   if (has("--render-object")) o.render_object = given.render_object;
   if (has("--grasp-table")) o.grasp_table = std::make_shared<const GraspTable>(LoadGraspTable(args.grasp_table));
@@ -122,6 +129,26 @@ void AddGenerateCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--noise-deg", options->action.sensor_noise_deg,
                   "Gaussian sensor noise added to every recorded angle (degrees)")
+      ->capture_default_str();
+  cmd->add_option("--scatter", args->scatter,
+                  "How each repeat's start and final postures scatter: synergy (along a few postural "
+                  "synergies of the grasp, plus 1 degree per angle on its own) or independent (each angle "
+                  "on its own, the model of earlier versions)")
+      ->check(CLI::IsMember({"synergy", "independent"}))
+      ->capture_default_str();
+  cmd->add_option("--view-plan", args->view_plan,
+                  "Where each action is seen from: grid (every --views x --elevations view), jittered (each grid "
+                  "view of each action turned in azimuth by a uniform draw within +-(--view-jitter-deg), one "
+                  "camera per action and view) or random (--random-views azimuths per action drawn uniformly "
+                  "between the extremes of --views, each at least --view-margin-deg from every listed view). The "
+                  "actions are those of the grid data set of the same options and seed.")
+      ->check(CLI::IsMember({"grid", "jittered", "random"}))
+      ->capture_default_str();
+  cmd->add_option("--view-jitter-deg", options->view_jitter_deg, "Half-width of the azimuth jitter (view plan jittered)");
+  cmd->add_option("--random-views", options->random_views, "Azimuths per action (view plan random)")
+      ->capture_default_str();
+  cmd->add_option("--view-margin-deg", options->view_margin_deg,
+                  "Least distance of a random azimuth from every listed view (view plan random)")
       ->capture_default_str();
   cmd->add_option("--supersample", options->render.supersample,
                   "Anti-aliasing samples per pixel per axis")

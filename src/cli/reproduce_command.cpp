@@ -43,7 +43,7 @@ struct ReproduceArgs {
   std::string datasets, methods, presets = "best,paper", views, split = "5/5/10", experiments;
   uint64_t seed = 1;
   int threads = 0, repeats = 5, actions = 0, frames = 0, components = 30;
-  std::string features = "pca", grasp_table;
+  std::string features = "pca", grasp_table, scatter = "synergy";
   bool quick = false, quiet = false, fresh = false;
 };
 
@@ -57,6 +57,7 @@ GenerateOptions DatasetOptions(const std::string& name, const ReproduceArgs& a) 
   if (!a.views.empty()) g.azimuths_deg = ParseRange(a.views, "--views");
   if (a.actions > 0) g.actions = a.actions;
   if (a.frames > 0) g.action.frames = a.frames;
+  g.action.scatter_model = StringToScatterModel(a.scatter);
   if (!a.grasp_table.empty()) g.grasp_table = std::make_shared<const GraspTable>(LoadGraspTable(a.grasp_table));
   std::string why;
   if (!g.IsValid(&why)) Fail("reproduce: data set '{}': {}", name, why);
@@ -129,9 +130,11 @@ nlohmann::json OrNull(const std::optional<double>& v) { return v ? nlohmann::jso
 nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 nlohmann::json RowJson(const GroupMetrics& g) {
-  return {{"class", g.grasp_class},     {"view", g.view},           {"frames", g.frames},
+  return {{"class", g.grasp_class},
+          {"view", g.all_views ? nlohmann::json(nullptr) : nlohmann::json(g.view)},
+          {"frames", g.frames},
           {"rms", Finite(g.rms)},       {"enorm_mean", g.enorm_mean}, {"enorm_std", g.enorm_std},
-          {"esel_pct", OrNull(g.esel_pct)}};
+          {"mae_deg", g.mae_deg},       {"esel_pct", OrNull(g.esel_pct)}};
 }
 
 void RunReproduce(const ReproduceArgs& a) {
@@ -159,19 +162,47 @@ void RunReproduce(const ReproduceArgs& a) {
   std::filesystem::remove(std::filesystem::path(a.out) / "results.json");
 
   const std::vector<std::string> wanted = SplitList(a.experiments);
+  const std::vector<std::string> known = {"DA-TEST", "DV-TEST-1", "DV-TEST-2", "DV-TEST-2-JITTER", "ANY-VIEW"};
   for (const auto& w : wanted)
-    if (w != "DA-TEST" && w != "DV-TEST-1" && w != "DV-TEST-2")
-      Fail("--experiments: unknown experiment '{}' (known: DA-TEST, DV-TEST-1, DV-TEST-2)", w);
+    if (std::find(known.begin(), known.end(), w) == known.end())
+      Fail("--experiments: unknown experiment '{}' (known: {})", w, fmt::join(known, ", "));
   std::vector<ReproduceDataset> datasets;
   for (size_t i = 0; i < names.size(); ++i) {
     datasets.push_back(LoadDataset(names[i], generate[i], a));
     ReproduceDataset& d = datasets.back();
-    for (auto& spec : ExperimentsForViews(d.views, d.classes))
+    std::vector<ExperimentSpec> specs = ExperimentsForViews(d.views, d.classes);
+    if (d.views.size() >= 2)
+      for (auto& spec : ViewExperiments(d.views)) specs.push_back(std::move(spec));
+    for (auto& spec : specs)
       if (wanted.empty() || std::find(wanted.begin(), wanted.end(), spec.name) != wanted.end())
         d.experiments.push_back(std::move(spec));
     if (d.experiments.empty())
       Fail("--experiments: none of {} can run on data set '{}'", a.experiments, d.name);
     std::printf("reproduce: data set %s: %s\n", names[i].c_str(), d.note.c_str());
+    // The companions the experiments need: the same actions from jittered
+    // views and from one random view each (generated and cached as the data set is).
+    const bool need_jitter = std::any_of(d.experiments.begin(), d.experiments.end(),
+                                         [](const ExperimentSpec& s) { return s.jittered_training; });
+    const bool need_any = std::any_of(d.experiments.begin(), d.experiments.end(),
+                                      [](const ExperimentSpec& s) { return s.any_view; });
+    if (need_jitter) {
+      GenerateOptions g = generate[i];
+      g.view_plan = GenerateOptions::ViewPlan::kJittered;
+      g.view_jitter_deg = kViewJitterDeg;
+      ReproduceDataset c = LoadDataset(names[i] + "-jittered", g, a);
+      d.jittered = std::move(c.data);
+      d.jittered_file = c.file;
+      std::printf("reproduce: data set %s, jittered views: %s\n", names[i].c_str(), c.note.c_str());
+    }
+    if (need_any) {
+      GenerateOptions g = generate[i];
+      g.view_plan = GenerateOptions::ViewPlan::kRandom;
+      g.random_views = 1;
+      ReproduceDataset c = LoadDataset(names[i] + "-anyview", g, a);
+      d.any_view = std::move(c.data);
+      d.any_view_file = c.file;
+      std::printf("reproduce: data set %s, random views: %s\n", names[i].c_str(), c.note.c_str());
+    }
   }
   long total_steps = 0, step = 0;
   for (const auto& d : datasets) total_steps += long(d.experiments.size()) * a.repeats;
@@ -215,7 +246,9 @@ void RunReproduce(const ReproduceArgs& a) {
         }
         const long reused_here = long(options.methods.size() - missing.methods.size());
         if (!missing.methods.empty()) {
-          std::vector<MethodRun> runs = RunRepeat(d.data, d.name + " data set", spec, missing, r, [&](const std::string& s) {
+          const ExperimentFrames frames{&d.data, spec.jittered_training ? &d.jittered : nullptr,
+                                        spec.any_view ? &d.any_view : nullptr};
+          std::vector<MethodRun> runs = RunRepeat(frames, d.name + " data set", spec, missing, r, [&](const std::string& s) {
             if (!a.quiet) {
               std::fprintf(stderr, "reproduce: %s: %s\n", tag.c_str(), s.c_str());
               std::fflush(stderr);
@@ -269,7 +302,12 @@ void RunReproduce(const ReproduceArgs& a) {
   std::vector<std::string> written = WriteReport(ctx, datasets, entries);
 
   nlohmann::json jd = nlohmann::json::array();
-  for (const auto& d : datasets) jd.push_back({{"name", d.name}, {"file", d.file}, {"options", d.options}});
+  for (const auto& d : datasets) {
+    nlohmann::json j = {{"name", d.name}, {"file", d.file}, {"options", d.options}};
+    if (!d.jittered_file.empty()) j["jittered_file"] = d.jittered_file;
+    if (!d.any_view_file.empty()) j["any_view_file"] = d.any_view_file;
+    jd.push_back(j);
+  }
   nlohmann::json je = nlohmann::json::array();
   for (const auto& e : entries) {
     nlohmann::json runs = nlohmann::json::array();
@@ -289,13 +327,15 @@ void RunReproduce(const ReproduceArgs& a) {
     for (const auto& s : Summarize(ptrs)) {
       const PaperRow* p = FindPaperRow(e.spec.name, s.grasp_class, s.view);
       summary.push_back({{"class", s.grasp_class},
-                         {"view", s.view},
+                         {"view", s.all_views ? nlohmann::json(nullptr) : nlohmann::json(s.view)},
                          {"repeats", s.repeats},
                          {"rms_mean", Finite(s.rms_mean)},
                          {"rms_sd", Finite(s.rms_sd)},
                          {"enorm_mean", s.enorm_mean},
                          {"enorm_sd", s.enorm_sd},
                          {"enorm_std_mean", s.enorm_std_mean},
+                         {"mae_deg_mean", s.mae_mean},
+                         {"mae_deg_sd", s.mae_sd},
                          {"esel_pct_mean", OrNull(s.esel_mean)},
                          {"esel_pct_sd", OrNull(s.esel_sd)},
                          {"paper", p ? nlohmann::json{{"rms", p->rms},
@@ -310,6 +350,11 @@ void RunReproduce(const ReproduceArgs& a) {
                   {"preset", e.method.preset},
                   {"module_views", e.spec.module_views},
                   {"test_views", e.spec.test_views},
+                  {"train_frames", e.spec.jittered_training
+                                       ? fmt::format("jittered views within {:g} deg of each module's", e.spec.view_band_deg)
+                                       : std::string("each module's own view")},
+                  {"test_frames", e.spec.any_view ? "one random view per test action (no module's view)"
+                                                  : "the test views"},
                   {"runs", runs},
                   {"summary", summary}});
   }
@@ -357,6 +402,11 @@ void AddReproduceCommand(CLI::App& app) {
   cmd->add_option("--views", a->views, "Data set view azimuths instead of the preset's (start:step:stop or a list)");
   cmd->add_option("--actions", a->actions, "Actions per class instead of the preset's (small runs, tests)");
   cmd->add_option("--frames", a->frames, "Frames per action instead of the preset's (small runs, tests)");
+  cmd->add_option("--scatter", a->scatter,
+                  "Posture scatter of the data sets' repeats: synergy (along postural synergies) or independent "
+                  "(each angle on its own, as earlier versions)")
+      ->check(CLI::IsMember({"synergy", "independent"}))
+      ->capture_default_str();
   cmd->add_option("--components", a->components, "Features D (the paper's 30)")->capture_default_str();
   cmd->add_option("--features", a->features, FeatureHelp())->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();

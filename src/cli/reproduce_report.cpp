@@ -18,14 +18,15 @@
 namespace grasptune {
 namespace {
 
-enum class Metric { kRms, kEsel, kEnorm };
+enum class Metric { kRms, kEsel, kEnorm, kMae };
 
 struct Table {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
 };
 
-std::string RowLabel(const ExperimentSpec& spec, const std::string& cls, double view) {
+std::string RowLabel(const ExperimentSpec& spec, const std::string& cls, double view, bool all_views = false) {
+  if (all_views) return fmt::format("{} any view", cls);
   return spec.classes.size() > 1 ? fmt::format("{} {:g}", cls, view) : fmt::format("{:g}", view);
 }
 
@@ -49,7 +50,7 @@ Table MakeTable(const std::vector<ReproduceEntry>& entries, const std::string& d
       t.header.push_back("method");
       for (const auto& s : summary) {
         keys.emplace_back(s.grasp_class, s.view);
-        t.header.push_back(RowLabel(e.spec, s.grasp_class, s.view));
+        t.header.push_back(RowLabel(e.spec, s.grasp_class, s.view, s.all_views));
       }
     }
     if (metric == Metric::kEsel && !e.runs.front().run.selects) continue;
@@ -58,6 +59,7 @@ Table MakeTable(const std::vector<ReproduceEntry>& entries, const std::string& d
       switch (metric) {
         case Metric::kRms: row.push_back(fmt::format("{:.3f} ± {:.3f}", s.rms_mean, s.rms_sd)); break;
         case Metric::kEnorm: row.push_back(fmt::format("{:.1f} ± {:.1f}", s.enorm_mean, s.enorm_sd)); break;
+        case Metric::kMae: row.push_back(fmt::format("{:.2f} ± {:.2f}", s.mae_mean, s.mae_sd)); break;
         case Metric::kEsel:
           row.push_back(s.esel_mean ? fmt::format("{:.1f}% ± {:.1f}", *s.esel_mean, *s.esel_sd) : "-");
           break;
@@ -100,7 +102,7 @@ std::optional<RgbImage> RmsChart(const std::vector<ReproduceEntry>& entries, con
       const std::vector<SummaryRow> summary = SummarizeEntry(e);
       if (groups.empty())
         for (const auto& row : summary) {
-          groups.push_back(RowLabel(e.spec, row.grasp_class, row.view));
+          groups.push_back(RowLabel(e.spec, row.grasp_class, row.view, row.all_views));
           keys.emplace_back(row.grasp_class, row.view);
         }
       if (summary.size() != groups.size()) continue;
@@ -169,14 +171,15 @@ std::vector<SheetCell> SampleCells(const MethodRun& r, const Dataset& data) {
   for (const auto& g : r.groups) {
     int action = -1, last = 0;
     for (const auto& p : preds)
-      if (p.true_class == g.grasp_class && SameView(p.true_view, g.view)) {
+      if (p.true_class == g.grasp_class && (g.all_views || SameView(p.true_view, g.view))) {
         if (action < 0) action = p.action;
         if (p.action == action) last = std::max(last, p.frame);
       }
     for (int want : {last / 3, 2 * last / 3, last})
       for (size_t k = 0; k < preds.size(); ++k) {
         const Prediction& p = preds[k];
-        if (p.true_class != g.grasp_class || !SameView(p.true_view, g.view) || p.action != action || p.frame != want)
+        if (p.true_class != g.grasp_class || !(g.all_views || SameView(p.true_view, g.view)) || p.action != action ||
+            p.frame != want)
           continue;
         SheetCell c;
         const size_t row = r.rows[k];
@@ -206,6 +209,8 @@ std::string FormatSummaryTable(const std::vector<ReproduceEntry>& entries, const
       for (size_t i = 1; i < r.size(); ++i) any = any || r[i] != "-";
     if (any) s += "E_SEL, mean ± sd over repeats\n" + PlainTable(esel);
   }
+  s += "Mean absolute angle error in degrees (16 angles), mean ± sd over repeats\n" +
+       PlainTable(MakeTable(entries, dataset, experiment, Metric::kMae));
   return s;
 }
 
@@ -249,8 +254,16 @@ std::vector<std::string> WriteReport(const ReportContext& ctx, const std::vector
     for (const auto& spec : d.experiments) {
       const PaperTable* t = FindPaperTable(spec.name);
       md += fmt::format("## {} on `{}`{}\n\n", spec.name, d.name, t ? " (paper " + t->caption + ")" : "");
-      md += fmt::format("Modules at views {}; test views {}.\n\n", fmt::join(spec.module_views, ", "),
-                        fmt::join(spec.test_views, ", "));
+      md += fmt::format("Modules at views {}{}; {}.\n\n", fmt::join(spec.module_views, ", "),
+                        spec.jittered_training
+                            ? fmt::format(", each trained on its actions seen from views jittered within +-{:g} "
+                                          "degrees of its own (every method on the same frames)",
+                                          spec.view_band_deg)
+                            : std::string(),
+                        spec.any_view ? std::string("test frames: each test action seen from one azimuth drawn "
+                                                    "uniformly between the extreme views, none within 2.5 degrees "
+                                                    "of a module's view")
+                                      : fmt::format("test views {}", fmt::join(spec.test_views, ", ")));
       md += "RMS (mean ± sd over repeats):\n\n" + MarkdownTable(MakeTable(entries, d.name, spec.name, Metric::kRms));
       if (const std::optional<RgbImage> chart = RmsChart(entries, d.name, spec.name)) {
         const std::string rel = fmt::format("{}/{}/rms.png", d.name, spec.name);
@@ -264,6 +277,9 @@ std::vector<std::string> WriteReport(const ReportContext& ctx, const std::vector
       if (spec.esel_applies)
         md += "\nE_SEL (mean ± sd over repeats):\n\n" +
               MarkdownTable(MakeTable(entries, d.name, spec.name, Metric::kEsel));
+      md += "\nMean absolute error per angle in degrees (over frames and the 16 angles; mean ± sd over "
+            "repeats; the paper gives no such figure):\n\n" +
+            MarkdownTable(MakeTable(entries, d.name, spec.name, Metric::kMae));
       md += "\nE_NORM in degrees (mean over frames; mean ± sd over repeats; the paper's column has no stated "
             "unit and is not comparable):\n\n" +
             MarkdownTable(MakeTable(entries, d.name, spec.name, Metric::kEnorm));
@@ -271,7 +287,7 @@ std::vector<std::string> WriteReport(const ReportContext& ctx, const std::vector
         if (e.dataset != d.name || e.spec.name != spec.name || !(e.method == MethodSpec{"action-tuned", "best"}))
           continue;
         if (e.runs.empty()) continue;
-        std::vector<SheetCell> cells = SampleCells(e.runs.front().run, d.data);
+        std::vector<SheetCell> cells = SampleCells(e.runs.front().run, spec.any_view ? d.any_view : d.data);
         if (cells.empty()) continue;
         const std::string rel = fmt::format("{}/{}/samples.png", d.name, spec.name);
         std::filesystem::create_directories((ctx.out / rel).parent_path());

@@ -24,6 +24,10 @@ struct ReproduceDataset {
   std::vector<std::string> classes;
   std::vector<ExperimentSpec> experiments;  // the experiments run on it
   Dataset data;
+  // Companions of the same actions from other views (empty unless an
+  // experiment needs them): jittered views, and one random view per action.
+  Dataset jittered, any_view;
+  std::string jittered_file, any_view_file;
 };
 
 struct ReproduceRun {

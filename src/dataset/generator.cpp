@@ -2,10 +2,13 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <mutex>
 
 #include "grasp/grasp_class.h"
+#include "grasp/sampling.h"
 #include "hand/hand_model.h"
 #include "util/error.h"
 #include "util/parallel.h"
@@ -21,6 +24,53 @@ uint64_t ActionSeed(uint64_t seed, const std::string& class_name, int action_ind
   return SplitMix64(h ^ (uint64_t(action_index) << 1 | 1));
 }
 
+std::string ViewPlanToString(GenerateOptions::ViewPlan p) {
+  switch (p) {
+    case GenerateOptions::ViewPlan::kGrid: return "grid";
+    case GenerateOptions::ViewPlan::kJittered: return "jittered";
+    case GenerateOptions::ViewPlan::kRandom: return "random";
+  }
+  return "grid";
+}
+
+GenerateOptions::ViewPlan StringToViewPlan(const std::string& s) {
+  for (auto p : {GenerateOptions::ViewPlan::kGrid, GenerateOptions::ViewPlan::kJittered,
+                 GenerateOptions::ViewPlan::kRandom})
+    if (ViewPlanToString(p) == s) return p;
+  Fail("unknown view plan '{}' (known: grid, jittered, random)", s);
+}
+
+std::vector<View> ActionViews(const GenerateOptions& options, uint64_t action_seed) {
+  using Plan = GenerateOptions::ViewPlan;
+  std::vector<View> views;
+  // Its own stream: the action's draws are untouched.
+  std::mt19937_64 rng(SplitMix64(action_seed ^ 0x76696577706c616eULL));
+  if (options.view_plan == Plan::kRandom) {
+    const auto [lo, hi] = std::minmax_element(options.azimuths_deg.begin(), options.azimuths_deg.end());
+    for (int k = 0; k < options.random_views; ++k) {
+      double az = 0;
+      bool clear = false;
+      // IsValid checked that such azimuths exist; 10,000 tries miss an
+      // interval of 1% of the range with probability 1e-44.
+      for (int tries = 0; tries < 10000 && !clear; ++tries) {
+        az = Uniform(rng, *lo, *hi);
+        clear = std::all_of(options.azimuths_deg.begin(), options.azimuths_deg.end(),
+                            [&](double g) { return std::abs(az - g) > options.view_margin_deg; });
+      }
+      GT_CHECK(clear);
+      for (double el : options.elevations_deg) views.push_back({az, el});
+    }
+    return views;
+  }
+  for (double az : options.azimuths_deg)
+    for (double el : options.elevations_deg) {
+      double a = az;
+      if (options.view_plan == Plan::kJittered) a += Uniform(rng, -options.view_jitter_deg, options.view_jitter_deg);
+      views.push_back({a, el});
+    }
+  return views;
+}
+
 Dataset GenerateDataset(const GenerateOptions& options, GenerateSummary* summary,
                         const std::function<void(long, long)>& progress) {
   std::string why;
@@ -31,11 +81,12 @@ Dataset GenerateDataset(const GenerateOptions& options, GenerateSummary* summary
                                                    : HandModel::Load(options.hand_path);
   const Renderer renderer(hand, options.render);
 
-  std::vector<View> views;
-  for (double az : options.azimuths_deg)
-    for (double el : options.elevations_deg) views.push_back({az, el});
   const long num_classes = long(options.classes.size()), per_class = options.actions;
-  const long num_actions = num_classes * per_class, num_views = long(views.size());
+  const long num_actions = num_classes * per_class;
+  std::vector<std::vector<View>> views(num_actions);  // per action
+  for (long a = 0; a < num_actions; ++a)
+    views[a] = ActionViews(options, ActionSeed(options.seed, options.classes[a / per_class], int(a % per_class)));
+  const long num_views = long(views.front().size());
   const long num_frames = options.action.frames;
   const long total = num_actions * num_views * num_frames;
 
@@ -93,7 +144,7 @@ Dataset GenerateDataset(const GenerateOptions& options, GenerateSummary* summary
     const TriangleMesh* object = options.render_object ? &objects[a] : nullptr;
     for (long v = 0; v < num_views; ++v) {
       const size_t slot = size_t((a * num_views + v) * num_frames + f);
-      GrayImage image = renderer.Render(mesh, views[v], object);
+      GrayImage image = renderer.Render(mesh, views[a][v], object);
       GT_CHECK(image.width == d.width && image.height == d.height);
       std::copy(image.pixels.begin(), image.pixels.end(),
                 d.images.begin() + slot * d.pixels_per_image());
@@ -101,8 +152,8 @@ Dataset GenerateDataset(const GenerateOptions& options, GenerateSummary* summary
       d.grasp_class[slot] = int32_t(a / per_class);
       d.action[slot] = int32_t(a % per_class);
       d.frame[slot] = int32_t(f);
-      d.view_azimuth_deg[slot] = float(views[v].azimuth_deg);
-      d.view_elevation_deg[slot] = float(views[v].elevation_deg);
+      d.view_azimuth_deg[slot] = float(views[a][v].azimuth_deg);
+      d.view_elevation_deg[slot] = float(views[a][v].elevation_deg);
     }
     done += num_views;
     if (progress) {

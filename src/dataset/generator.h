@@ -22,6 +22,19 @@ struct GenerateOptions {
   ActionOptions action;
   RenderOptions render;
   bool render_object = false;
+  // Where each action is seen from. kGrid: every (azimuth, elevation) of the
+  // lists. kJittered: every grid view of every action offset in azimuth by a
+  // draw of U(-view_jitter_deg, view_jitter_deg) (one camera per action and
+  // view, fixed over its frames). kRandom: `random_views` azimuths per action
+  // drawn uniformly between the smallest and largest of azimuths_deg, each at
+  // least view_margin_deg from every one of them (views no module has). The
+  // view draws come from their own stream of the action's seed: the actions
+  // (angles, objects) are those of the grid data set of the same options.
+  enum class ViewPlan { kGrid, kJittered, kRandom };
+  ViewPlan view_plan = ViewPlan::kGrid;
+  double view_jitter_deg = 0;
+  int random_views = 1;
+  double view_margin_deg = 2.5;
   uint64_t seed = 1;
   std::string hand_path;  // empty: HandModel::DefaultPath()
   int threads = 0;        // 0: all cores
@@ -53,5 +66,12 @@ Dataset GenerateDataset(const GenerateOptions& options, GenerateSummary* summary
 // The seed of action `action_index` of class `class_name`: a mix of the three,
 // so a class's actions are the same whichever other classes are generated.
 uint64_t ActionSeed(uint64_t seed, const std::string& class_name, int action_index);
+
+std::string ViewPlanToString(GenerateOptions::ViewPlan p);  // "grid", "jittered", "random"
+GenerateOptions::ViewPlan StringToViewPlan(const std::string& s);  // throws Error naming the known plans
+
+// The views of one action under options.view_plan (grid order for kGrid and
+// kJittered). `action_seed` is ActionSeed's value for the action.
+std::vector<View> ActionViews(const GenerateOptions& options, uint64_t action_seed);
 
 }  // namespace grasptune

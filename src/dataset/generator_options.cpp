@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -36,6 +37,23 @@ bool GenerateOptions::IsValid(std::string* error) const {
   for (double e : elevations_deg)
     if (!(std::isfinite(e) && e >= -89 && e <= 89))
       return fail(fmt::format("view elevation {} deg: must be in [-89, 89]", e));
+  if (view_plan == ViewPlan::kJittered && !(view_jitter_deg > 0 && view_jitter_deg <= 45))
+    return fail(fmt::format("view jitter {} deg: must be in (0, 45]", view_jitter_deg));
+  if (view_plan == ViewPlan::kRandom) {
+    if (random_views < 1 || random_views > 100)
+      return fail(fmt::format("random views per action {}: must be 1..100", random_views));
+    if (!(view_margin_deg >= 0 && view_margin_deg <= 10))
+      return fail(fmt::format("view margin {} deg: must be in [0, 10]", view_margin_deg));
+    // Some azimuth between the extremes must lie farther than the margin
+    // from every listed one.
+    std::vector<double> az = azimuths_deg;
+    std::sort(az.begin(), az.end());
+    bool room = false;
+    for (size_t i = 0; i + 1 < az.size(); ++i) room = room || az[i + 1] - az[i] > 2 * view_margin_deg;
+    if (!room)
+      return fail(fmt::format("random views: no azimuth between {} and {} deg lies {} deg from every listed view",
+                              az.front(), az.back(), view_margin_deg));
+  }
   if (actions < 1 || actions > 100000)
     return fail(fmt::format("actions per class {}: must be 1..100000", actions));
   std::string why;
@@ -43,8 +61,10 @@ bool GenerateOptions::IsValid(std::string* error) const {
   if (!render.IsValid(&why)) return fail(why);
   if (threads < 0) return fail(fmt::format("threads {}: must be 0 (all cores) or more", threads));
   // The whole set is held in memory before it is written.
-  const double bytes = double(classes.size()) * actions * action.frames * azimuths_deg.size() *
-                       elevations_deg.size() * render.width * render.height;
+  const double views_per_action =
+      double(view_plan == ViewPlan::kRandom ? size_t(random_views) : azimuths_deg.size()) * elevations_deg.size();
+  const double bytes = double(classes.size()) * actions * action.frames * views_per_action * render.width *
+                       render.height;
   if (bytes > 32e9)
     return fail(fmt::format("the data set would hold {:.1f} GB of images (limit 32 GB)", bytes / 1e9));
   return true;
@@ -60,16 +80,24 @@ std::string GenerateOptions::ToJson() const {
   j["frames"] = action.frames;
   j["sensor_noise_deg"] = action.sensor_noise_deg;
   j["dataset"] = GraspProtocolToString(action.protocol);
+  j["scatter_model"] = ScatterModelToString(action.scatter_model);
   if (action.protocol == GraspProtocol::kPaper) {
     const TrialScatter& s = action.scatter;
     j["scatter"] = {{"placement_mm", s.placement_mm},           {"peak_aperture_mm", s.peak_aperture_mm},
                     {"peak_time", s.peak_time},                 {"start_flex_deg", s.start_flex_deg},
                     {"final_contact_deg", s.final_contact_deg}, {"final_other_deg", s.final_other_deg}};
+    if (action.scatter_model == ScatterModel::kSynergy) j["scatter"]["residual_deg"] = s.residual_deg;
   }
   j["render"] = {{"width", render.width},          {"height", render.height},
                  {"fov_deg", render.fov_deg},      {"distance_m", render.distance_m},
                  {"supersample", render.supersample}, {"ambient", render.ambient}};
   j["render_object"] = render_object;
+  // Only off the grid, so that grid data sets (and their cache keys) stay.
+  if (view_plan != ViewPlan::kGrid) {
+    j["view_plan"] = ViewPlanToString(view_plan);
+    if (view_plan == ViewPlan::kJittered) j["view_jitter_deg"] = view_jitter_deg;
+    if (view_plan == ViewPlan::kRandom) j["random_views"] = random_views, j["view_margin_deg"] = view_margin_deg;
+  }
   j["seed"] = seed;
   j["hand"] = hand_path.empty() ? std::string("default") : hand_path;
   // Only with a user's table, so that the built-in data sets (and their

@@ -33,18 +33,39 @@ std::string BuildSummary::BriefReport() const {
                      train.BriefReport(), seconds);
 }
 
-std::vector<size_t> SelectFrames(const Dataset& data, const std::string& cls, double azimuth, double elevation,
-                                 const std::vector<int>& actions) {
+namespace {
+
+template <class AzimuthOk>
+std::vector<size_t> SelectRows(const Dataset& data, const std::string& cls, double elevation,
+                               const std::vector<int>& actions, AzimuthOk azimuth_ok) {
   auto it = std::find(data.class_names.begin(), data.class_names.end(), cls);
   if (it == data.class_names.end()) return {};
   const int c = int(it - data.class_names.begin());
   std::vector<size_t> rows;
   for (size_t i = 0; i < data.size(); ++i)
-    if (data.grasp_class[i] == c && SameView(data.view_azimuth_deg[i], azimuth) &&
+    if (data.grasp_class[i] == c && azimuth_ok(double(data.view_azimuth_deg[i])) &&
         SameView(data.view_elevation_deg[i], elevation) &&
         std::binary_search(actions.begin(), actions.end(), data.action[i]))
       rows.push_back(i);
   return rows;
+}
+
+}  // namespace
+
+std::vector<size_t> SelectFrames(const Dataset& data, const std::string& cls, double azimuth, double elevation,
+                                 const std::vector<int>& actions) {
+  return SelectRows(data, cls, elevation, actions, [&](double az) { return SameView(az, azimuth); });
+}
+
+std::vector<size_t> SelectFramesNear(const Dataset& data, const std::string& cls, double azimuth, double band_deg,
+                                     double elevation, const std::vector<int>& actions) {
+  if (band_deg <= 0) return SelectFrames(data, cls, azimuth, elevation, actions);
+  return SelectRows(data, cls, elevation, actions, [&](double az) { return std::abs(az - azimuth) <= band_deg; });
+}
+
+std::vector<size_t> SelectFramesAnyView(const Dataset& data, const std::string& cls, double elevation,
+                                        const std::vector<int>& actions) {
+  return SelectRows(data, cls, elevation, actions, [](double) { return true; });
 }
 
 std::vector<uint8_t> GatherImages(const Dataset& data, const std::vector<size_t>& rows) {
@@ -115,11 +136,11 @@ PreparedFeatures PrepareFeatures(const Dataset& data, const std::string& source,
   for (const auto& cls : spec.classes)
     for (double view : spec.views) {
       Part p{{cls, view, spec.elevation},
-             SelectFrames(data, cls, view, spec.elevation, split.train.at(cls)),
-             SelectFrames(data, cls, view, spec.elevation, split.validation.at(cls))};
+             SelectFramesNear(data, cls, view, spec.view_band_deg, spec.elevation, split.train.at(cls)),
+             SelectFramesNear(data, cls, view, spec.view_band_deg, spec.elevation, split.validation.at(cls))};
       if (p.train.empty() || p.val.empty())
-        Fail("data set '{}' has no frames of class {} at view azimuth {:g}, elevation {:g}", source, cls, view,
-             spec.elevation);
+        Fail("data set '{}' has no frames of class {} at view azimuth {:g}{}, elevation {:g}", source, cls, view,
+             spec.view_band_deg > 0 ? fmt::format(" +- {:g}", spec.view_band_deg) : std::string(), spec.elevation);
       fe_rows.insert(fe_rows.end(), p.train.begin(), p.train.end());
       parts.push_back(std::move(p));
     }

@@ -19,6 +19,9 @@ struct BankSpec {
   std::vector<std::string> classes{"PG", "WH"};
   std::vector<double> views{0};  // azimuths of the modules, degrees
   double elevation = 0;
+  // > 0: a module takes every frame within this many degrees of its azimuth
+  // (a jittered data set); 0: the frames at exactly its azimuth.
+  double view_band_deg = 0;
   SplitOptions split;
   uint64_t seed = 1;       // split, PCA and every training job derive from it
   int components = 30;     // D
@@ -86,6 +89,12 @@ Evaluation EvaluateBank(const ModuleBank& bank, const Dataset& data, const std::
 // action is in `actions` (sorted).
 std::vector<size_t> SelectFrames(const Dataset& data, const std::string& cls, double azimuth, double elevation,
                                  const std::vector<int>& actions);
+// The same within `band_deg` of `azimuth` (band 0: SelectFrames).
+std::vector<size_t> SelectFramesNear(const Dataset& data, const std::string& cls, double azimuth, double band_deg,
+                                     double elevation, const std::vector<int>& actions);
+// Frames of class `cls` from any azimuth at `elevation` whose action is in `actions`.
+std::vector<size_t> SelectFramesAnyView(const Dataset& data, const std::string& cls, double elevation,
+                                        const std::vector<int>& actions);
 // Copies the images of `rows` into one contiguous buffer.
 std::vector<uint8_t> GatherImages(const Dataset& data, const std::vector<size_t>& rows);
 

@@ -39,6 +39,28 @@ std::vector<ExperimentSpec> ExperimentsForViews(std::vector<double> views, const
   return out;
 }
 
+std::vector<ExperimentSpec> ViewExperiments(std::vector<double> views) {
+  std::vector<ExperimentSpec> out;
+  for (ExperimentSpec& e : ExperimentsForViews(views, {"PG"})) {
+    if (e.name == "DV-TEST-2") {
+      e.name = "DV-TEST-2-JITTER";
+      e.jittered_training = true;
+      e.view_band_deg = kViewJitterDeg;
+      out.push_back(e);
+    }
+    if (e.name == "DV-TEST-1") {
+      e.name = "ANY-VIEW";
+      e.jittered_training = true;
+      e.view_band_deg = kViewJitterDeg;
+      e.any_view = true;
+      e.test_views.clear();
+      e.esel_applies = false;
+      out.push_back(e);
+    }
+  }
+  return out;
+}
+
 ExperimentResult RunExperiment(const Dataset& data, const std::string& source, const ExperimentSpec& spec,
                                const ExperimentOptions& options, ModuleBank* bank_out,
                                const std::function<void(long, long)>& progress) {

@@ -16,7 +16,27 @@ struct ExperimentSpec {
   std::vector<double> module_views;  // one module per class and view
   std::vector<double> test_views;
   bool esel_applies = true;  // false when tested on views without a module
+  // Training and validation frames from the data set's jittered companion
+  // (GenerateOptions::ViewPlan::kJittered): each module takes the frames
+  // within view_band_deg of its view. Off: the frames at exactly its view.
+  bool jittered_training = false;
+  double view_band_deg = 0;
+  // Test frames from the random-view companion (ViewPlan::kRandom): the test
+  // actions of each class, each seen from its own azimuths, one row per class
+  // (test_views is then empty). Off: the data set's frames at test_views.
+  bool any_view = false;
 };
+
+// The jitter of the jittered companion data sets (degrees, uniform): under
+// half of DV-TEST-2's 20-degree gap between module and test views, so that
+// no module is trained on a view it is tested on.
+inline constexpr double kViewJitterDeg = 9;
+
+// The experiments beyond the paper for a set of views (sorted, spaced evenly
+// enough for a DV-TEST-2): DV-TEST-2-JITTER (DV-TEST-2's modules trained on
+// their jittered frames) and ANY-VIEW (DV-TEST-1's modules trained on their
+// jittered frames, tested on views none of them has).
+std::vector<ExperimentSpec> ViewExperiments(std::vector<double> views);
 
 // DA-TEST (view 0, PG and WH, 2 modules); DV-TEST-1 (PG, 9 views -80..80, 9
 // modules); DV-TEST-2 (PG, modules at 0, +-40, +-80, tested on +-20, +-60).

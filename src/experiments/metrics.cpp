@@ -26,7 +26,7 @@ GroupMetrics ComputeGroupMetrics(const std::vector<Prediction>& set, bool esel_a
   JointAngles mean = JointAngles::Zero();
   for (const auto& p : set) mean += p.truth;
   mean /= n;
-  double sq_err = 0, sq_spread = 0, sum_norm = 0, sum_norm2 = 0;
+  double sq_err = 0, sq_spread = 0, sum_norm = 0, sum_norm2 = 0, sum_abs = 0;
   int wrong = 0;
   JointAngles joint_sq = JointAngles::Zero();
   for (const auto& p : set) {
@@ -38,6 +38,7 @@ GroupMetrics ComputeGroupMetrics(const std::vector<Prediction>& set, bool esel_a
     sum_norm += e;
     sum_norm2 += e * e;
     joint_sq += d.cwiseAbs2();
+    sum_abs += d.cwiseAbs().sum();
     if (p.selected_class != p.true_class || !SameView(p.selected_view, p.true_view)) ++wrong;
   }
   // A set whose poses are all identical has no spread; RMS is then undefined
@@ -45,10 +46,28 @@ GroupMetrics ComputeGroupMetrics(const std::vector<Prediction>& set, bool esel_a
   m.rms = sq_spread > 0 ? sq_err / sq_spread : (sq_err > 0 ? INFINITY : 0);
   m.enorm_mean = sum_norm / n;
   m.enorm_std = std::sqrt(std::max(0.0, sum_norm2 / n - m.enorm_mean * m.enorm_mean));
+  m.mae_deg = sum_abs / (n * kNumAngles);
   // Scalar loop: GCC 12 warns falsely inside Eigen's vectorised cwiseSqrt here.
   for (int j = 0; j < kNumAngles; ++j) m.joint_rmse[j] = std::sqrt(joint_sq[j] / n);
   if (esel_applies) m.esel_pct = 100.0 * wrong / n;
   return m;
+}
+
+std::vector<GroupMetrics> ComputeMetricsPerClass(const std::vector<Prediction>& predictions) {
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<Prediction>> by_class;
+  for (const auto& p : predictions) {
+    if (!by_class.count(p.true_class)) order.push_back(p.true_class);
+    by_class[p.true_class].push_back(p);
+  }
+  std::vector<GroupMetrics> out;
+  for (const auto& c : order) {
+    GroupMetrics m = ComputeGroupMetrics(by_class[c], false);
+    m.view = 0;
+    m.all_views = true;
+    out.push_back(m);
+  }
+  return out;
 }
 
 std::vector<std::vector<Prediction>> GroupPredictions(const std::vector<Prediction>& predictions) {

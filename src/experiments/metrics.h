@@ -2,6 +2,8 @@
 // The paper's error measures over test frames, per (class, viewpoint) set:
 //   E_NORM = ||t - t_hat|| in degrees (mean and population standard deviation);
 //   RMS    = sum ||t - t_hat||^2 / sum ||t - t_bar||^2, t_bar the set's mean pose;
+//   MAE    = mean |t_i - t_hat_i| over frames and the 16 angles, degrees (what
+//            a user reads; not a figure of the paper);
 //   E_SEL  = % of frames whose own module (same class and view) did not give
 //            the lowest error; undefined when the set has no own module.
 // Also per-joint RMSE and the selection confusion matrix.
@@ -28,9 +30,11 @@ bool SameView(double a, double b);  // equal to 1e-6 degrees
 struct GroupMetrics {
   std::string grasp_class;
   double view = 0;
+  bool all_views = false;  // a row of every view of its class (ComputeMetricsPerClass); `view` is then 0
   int frames = 0;
   double rms = 0;
   double enorm_mean = 0, enorm_std = 0;
+  double mae_deg = 0;
   std::optional<double> esel_pct;  // empty where E_SEL does not apply
   JointAngles joint_rmse = JointAngles::Zero();
 };
@@ -45,6 +49,10 @@ GroupMetrics ComputeGroupMetrics(const std::vector<Prediction>& set, bool esel_a
 template <typename HasModule>
 std::vector<GroupMetrics> ComputeMetrics(const std::vector<Prediction>& predictions,
                                          HasModule has_own_module);
+
+// One row per class (in order of first appearance) over all its views, E_SEL
+// not applying (test views without modules: ANY-VIEW).
+std::vector<GroupMetrics> ComputeMetricsPerClass(const std::vector<Prediction>& predictions);
 
 struct ConfusionMatrix {
   std::vector<std::string> true_labels, selected_labels;  // "PG@0", ...

@@ -74,7 +74,7 @@ namespace {
 
 MethodRun MakeRun(const MethodSpec& method, int repeat, uint64_t seed, const ActionSplit& split, const Dataset& data,
                   const std::vector<size_t>& rows, const Eigen::MatrixXd& angles, const std::vector<int>& selected,
-                  const ModuleBank& bank) {
+                  const ModuleBank& bank, bool pooled_views) {
   MethodRun run;
   run.method = method;
   run.repeat = repeat;
@@ -101,9 +101,10 @@ MethodRun MakeRun(const MethodSpec& method, int repeat, uint64_t seed, const Act
     run.predictions.push_back(std::move(p));
   }
   const bool selects = run.selects;
-  run.groups = ComputeMetrics(run.predictions, [&](const std::string& c, double v) {
-    return selects && bank.FindModule(ModuleKey{c, v, 0}) >= 0;
-  });
+  run.groups = pooled_views ? ComputeMetricsPerClass(run.predictions)
+                            : ComputeMetrics(run.predictions, [&](const std::string& c, double v) {
+                                return selects && bank.FindModule(ModuleKey{c, v, 0}) >= 0;
+                              });
   if (selects) run.confusion = SelectionConfusion(run.predictions);
   return run;
 }
@@ -113,6 +114,20 @@ MethodRun MakeRun(const MethodSpec& method, int repeat, uint64_t seed, const Act
 std::vector<MethodRun> RunRepeat(const Dataset& data, const std::string& source, const ExperimentSpec& spec,
                                  const ProtocolOptions& options, int repeat,
                                  const std::function<void(const std::string&)>& status) {
+  return RunRepeat(ExperimentFrames{&data, nullptr, nullptr}, source, spec, options, repeat, status);
+}
+
+std::vector<MethodRun> RunRepeat(const ExperimentFrames& frames, const std::string& source,
+                                 const ExperimentSpec& spec, const ProtocolOptions& options, int repeat,
+                                 const std::function<void(const std::string&)>& status) {
+  if (!frames.grid) Fail("reproduce: {}: no data set", spec.name);
+  if (spec.jittered_training && !frames.jittered)
+    Fail("reproduce: {} trains on jittered views, but {} has no jittered companion", spec.name, source);
+  if (spec.any_view && !frames.any_view)
+    Fail("reproduce: {} tests on random views, but {} has no random-view companion", spec.name, source);
+  // Training and validation frames, and test frames, may come from companions.
+  const Dataset& data = spec.jittered_training ? *frames.jittered : *frames.grid;
+  const Dataset& test_data = spec.any_view ? *frames.any_view : *frames.grid;
   std::string why;
   if (!options.IsValid(&why)) Fail("reproduce: {}", why);
   auto say = [&](const std::string& s) {
@@ -127,18 +142,25 @@ std::vector<MethodRun> RunRepeat(const Dataset& data, const std::string& source,
   b.components = options.components;
   b.features = options.features;
   b.train = options.TrainOptions("best");
+  b.view_band_deg = spec.jittered_training ? spec.view_band_deg : 0;
   const PreparedFeatures prep = PrepareFeatures(data, source, b);
   say(fmt::format("split and {} features on {} images in {:.1f} s", b.features, prep.fe_images, prep.fe_seconds));
 
   std::vector<size_t> test_rows;
-  for (const auto& cls : spec.classes)
+  for (const auto& cls : spec.classes) {
+    if (spec.any_view) {
+      std::vector<size_t> rows = SelectFramesAnyView(test_data, cls, b.elevation, prep.split.test.at(cls));
+      if (rows.empty()) Fail("the random-view companion of '{}' has no test frames of class {}", source, cls);
+      test_rows.insert(test_rows.end(), rows.begin(), rows.end());
+    }
     for (double v : spec.test_views) {
-      std::vector<size_t> rows = SelectFrames(data, cls, v, b.elevation, prep.split.test.at(cls));
+      std::vector<size_t> rows = SelectFrames(test_data, cls, v, b.elevation, prep.split.test.at(cls));
       if (rows.empty()) Fail("data set '{}' has no test frames of class {} at view {:g}", source, cls, v);
       test_rows.insert(test_rows.end(), rows.begin(), rows.end());
     }
+  }
   std::sort(test_rows.begin(), test_rows.end());
-  const std::vector<uint8_t> images = GatherImages(data, test_rows);
+  const std::vector<uint8_t> images = GatherImages(test_data, test_rows);
 
   // The banks: one per preset of action-tuned, and `best` for the methods built on it.
   std::vector<std::string> presets;
@@ -166,8 +188,8 @@ std::vector<MethodRun> RunRepeat(const Dataset& data, const std::string& source,
   BaselineTestData test;
   test.x = test_est.features.cast<double>();
   for (size_t i : test_rows) {
-    const std::string& cls = data.class_names[data.grasp_class[i]];
-    const double view = data.view_azimuth_deg[i];
+    const std::string& cls = test_data.class_names[test_data.grasp_class[i]];
+    const double view = test_data.view_azimuth_deg[i];
     const int own = best.FindModule(ModuleKey{cls, view, b.elevation});
     int nearest = own;
     for (int j = 0; j < best.num_modules() && own < 0; ++j) {
@@ -200,14 +222,16 @@ std::vector<MethodRun> RunRepeat(const Dataset& data, const std::string& source,
     if (m.method == "action-tuned") {
       const ModuleBank& bank = banks.at(m.preset);
       const Estimates e = &bank == &best ? test_est : bank.Estimate(images.data(), test_rows.size(), eo);
-      runs.push_back(MakeRun(m, repeat, seed, prep.split, data, test_rows, e.angles.cast<double>(), e.selected, bank));
+      runs.push_back(MakeRun(m, repeat, seed, prep.split, test_data, test_rows, e.angles.cast<double>(), e.selected,
+                             bank, spec.any_view));
       runs.back().notes = bank_reports.at(m.preset);
       runs.back().seconds = bank_seconds.at(m.preset) + clock.Seconds();
     } else {
       std::unique_ptr<Baseline> method = MakeBaseline(m.method);
       method->Fit(fit);
       const BaselineOutput out = method->Predict(test);
-      runs.push_back(MakeRun(m, repeat, seed, prep.split, data, test_rows, out.angles, out.selected, best));
+      runs.push_back(
+          MakeRun(m, repeat, seed, prep.split, test_data, test_rows, out.angles, out.selected, best, spec.any_view));
       runs.back().notes = {method->Describe()};
       runs.back().seconds = clock.Seconds();
     }
@@ -234,7 +258,7 @@ std::vector<SummaryRow> Summarize(const std::vector<const MethodRun*>& runs) {
   std::vector<SummaryRow> out;
   for (size_t g = 0; g < runs.front()->groups.size(); ++g) {
     const GroupMetrics& first = runs.front()->groups[g];
-    std::vector<double> rms, enorm, enorm_std, esel;
+    std::vector<double> rms, enorm, enorm_std, mae, esel;
     bool has_esel = true;
     for (const MethodRun* r : runs) {
       if (r->groups.size() != runs.front()->groups.size()) Fail("summary: repeats with different rows");
@@ -244,6 +268,7 @@ std::vector<SummaryRow> Summarize(const std::vector<const MethodRun*>& runs) {
       rms.push_back(m.rms);
       enorm.push_back(m.enorm_mean);
       enorm_std.push_back(m.enorm_std);
+      mae.push_back(m.mae_deg);
       if (m.esel_pct)
         esel.push_back(*m.esel_pct);
       else
@@ -252,9 +277,11 @@ std::vector<SummaryRow> Summarize(const std::vector<const MethodRun*>& runs) {
     SummaryRow s;
     s.grasp_class = first.grasp_class;
     s.view = first.view;
+    s.all_views = first.all_views;
     s.repeats = int(runs.size());
     MeanSd(rms, &s.rms_mean, &s.rms_sd);
     MeanSd(enorm, &s.enorm_mean, &s.enorm_sd);
+    MeanSd(mae, &s.mae_mean, &s.mae_sd);
     double unused;
     MeanSd(enorm_std, &s.enorm_std_mean, &unused);
     if (has_esel) {

@@ -62,8 +62,21 @@ struct MethodRun {
   double seconds = 0;                   // fitting and predicting this method
 };
 
+// The frames an experiment draws on: the data set, and the companions of the
+// same actions seen from other views (GenerateOptions::ViewPlan) that
+// ExperimentSpec::jittered_training and any_view need.
+struct ExperimentFrames {
+  const Dataset* grid = nullptr;
+  const Dataset* jittered = nullptr;
+  const Dataset* any_view = nullptr;
+};
+
 // One repeat of one experiment: every method of options.methods. `status`
 // (may be null) receives a line per finished step.
+std::vector<MethodRun> RunRepeat(const ExperimentFrames& frames, const std::string& source,
+                                 const ExperimentSpec& spec, const ProtocolOptions& options, int repeat,
+                                 const std::function<void(const std::string&)>& status = nullptr);
+// The same on the data set alone (experiments that need no companion).
 std::vector<MethodRun> RunRepeat(const Dataset& data, const std::string& source, const ExperimentSpec& spec,
                                  const ProtocolOptions& options, int repeat,
                                  const std::function<void(const std::string&)>& status = nullptr);
@@ -72,10 +85,12 @@ std::vector<MethodRun> RunRepeat(const Dataset& data, const std::string& source,
 struct SummaryRow {
   std::string grasp_class;
   double view = 0;
+  bool all_views = false;  // as GroupMetrics::all_views
   int repeats = 0;
   double rms_mean = 0, rms_sd = 0;
   double enorm_mean = 0, enorm_sd = 0;  // of the per-repeat mean E_NORM
   double enorm_std_mean = 0;            // mean over repeats of the per-frame std
+  double mae_mean = 0, mae_sd = 0;      // of the per-repeat mean absolute angle error, degrees
   std::optional<double> esel_mean, esel_sd;
 };
 // `runs` are the repeats of one method; rows match by (class, view). Throws

@@ -16,7 +16,7 @@ std::string Pct(const std::optional<double>& v) { return v ? fmt::format("{:.1f}
 std::string PaperPct(const PaperRow* p) { return p && p->esel_pct ? fmt::format("{:g}%", *p->esel_pct) : "-"; }
 
 struct Cells {
-  std::string label, frames, rms, rms_paper, enorm, enorm_paper, esel, esel_paper;
+  std::string label, frames, rms, rms_paper, mae, enorm, enorm_paper, esel, esel_paper;
 };
 
 std::vector<Cells> MakeCells(const std::string& experiment, const std::vector<GroupMetrics>& rows) {
@@ -25,7 +25,7 @@ std::vector<Cells> MakeCells(const std::string& experiment, const std::vector<Gr
     const PaperRow* p = FindPaperRow(experiment, g.grasp_class, g.view);
     out.push_back({fmt::format("{} {:g} deg", g.grasp_class, g.view), std::to_string(g.frames),
                    fmt::format("{:.3f}", g.rms), p ? fmt::format("{:.2f}", p->rms) : "-",
-                   fmt::format("{:.1f} +- {:.1f}", g.enorm_mean, g.enorm_std),
+                   fmt::format("{:.2f}", g.mae_deg), fmt::format("{:.1f} +- {:.1f}", g.enorm_mean, g.enorm_std),
                    p ? fmt::format("{:g} +- {:g}", p->enorm_mean, p->enorm_std) : "-", Pct(g.esel_pct), PaperPct(p)});
   }
   return out;
@@ -39,20 +39,22 @@ nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 std::string FormatComparisonTable(const std::string& experiment, const std::vector<GroupMetrics>& rows) {
   const PaperTable* t = FindPaperTable(experiment);
   std::string s = fmt::format("{}{}\n", experiment, t ? " (paper: " + t->caption + ")" : "");
-  s += fmt::format("{:<12} {:>6}  {:>7} {:>6}  {:>15} {:>13}  {:>7} {:>6}\n", "class/view", "frames", "RMS",
-                   "paper", "E_NORM (deg)", "paper", "E_SEL", "paper");
+  s += fmt::format("{:<12} {:>6}  {:>7} {:>6}  {:>9}  {:>15} {:>13}  {:>7} {:>6}\n", "class/view", "frames", "RMS",
+                   "paper", "MAE (deg)", "E_NORM (deg)", "paper", "E_SEL", "paper");
   for (const auto& c : MakeCells(experiment, rows))
-    s += fmt::format("{:<12} {:>6}  {:>7} {:>6}  {:>15} {:>13}  {:>7} {:>6}\n", c.label, c.frames, c.rms,
-                     c.rms_paper, c.enorm, c.enorm_paper, c.esel, c.esel_paper);
+    s += fmt::format("{:<12} {:>6}  {:>7} {:>6}  {:>9}  {:>15} {:>13}  {:>7} {:>6}\n", c.label, c.frames, c.rms,
+                     c.rms_paper, c.mae, c.enorm, c.enorm_paper, c.esel, c.esel_paper);
   return s;
 }
 
 std::string FormatComparisonMarkdown(const std::string& experiment, const std::vector<GroupMetrics>& rows) {
   std::string s =
-      "| class / view | frames | RMS ours | RMS paper | E_NORM ours (deg) | E_NORM paper | E_SEL ours | E_SEL paper |\n"
-      "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+      "| class / view | frames | RMS ours | RMS paper | MAE ours (deg) | E_NORM ours (deg) | E_NORM paper | E_SEL ours "
+      "| E_SEL paper |\n"
+      "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& c : MakeCells(experiment, rows))
-    s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", c.label, c.frames, c.rms, c.rms_paper, c.enorm,
+    s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", c.label, c.frames, c.rms, c.rms_paper,
+                     c.mae, c.enorm,
                      c.enorm_paper, c.esel, c.esel_paper);
   return s;
 }
@@ -63,7 +65,8 @@ nlohmann::json GroupToJson(const std::string& experiment, const GroupMetrics& g)
   nlohmann::json row = {{"class", g.grasp_class},     {"view", g.view},
                         {"frames", g.frames},         {"rms", Finite(g.rms)},
                         {"enorm_mean", g.enorm_mean}, {"enorm_std", g.enorm_std},
-                        {"esel_pct", OrNull(g.esel_pct)}, {"joint_rmse", joints}};
+                        {"mae_deg", g.mae_deg},       {"esel_pct", OrNull(g.esel_pct)},
+                        {"joint_rmse", joints}};
   const PaperRow* p = FindPaperRow(experiment, g.grasp_class, g.view);
   row["paper"] = p ? nlohmann::json{{"rms", p->rms},
                                     {"enorm_mean", p->enorm_mean},

@@ -16,7 +16,8 @@ namespace grasptune {
 namespace {
 
 constexpr const char* kRunKind = "reproduce-run";
-constexpr int64_t kRunFormat = 1;
+// 2: groups carry mae_deg and all_views; experiments their view sources.
+constexpr int64_t kRunFormat = 2;
 
 void StrList(ArchiveWriter& w, const std::string& key, const std::vector<std::string>& v) {
   w.U64(key + ".count", v.size());
@@ -42,7 +43,10 @@ std::string RunKeyJson(const RunKey& k, const ProtocolOptions& o) {
         {"classes", k.experiment.classes},
         {"module_views", k.experiment.module_views},
         {"test_views", k.experiment.test_views},
-        {"esel_applies", k.experiment.esel_applies}}},
+        {"esel_applies", k.experiment.esel_applies},
+        {"jittered_training", k.experiment.jittered_training},
+        {"view_band_deg", k.experiment.view_band_deg},
+        {"any_view", k.experiment.any_view}}},
       {"method", k.method.method},
       {"preset", k.method.preset},
       {"repeat", k.repeat},
@@ -114,6 +118,8 @@ std::string SerializeRun(const MethodRun& run) {
     w.F64("group.rms", g.rms);
     w.F64("group.enorm_mean", g.enorm_mean);
     w.F64("group.enorm_std", g.enorm_std);
+    w.F64("group.mae_deg", g.mae_deg);
+    w.I64("group.all_views", g.all_views ? 1 : 0);
     w.I64("group.has_esel", g.esel_pct ? 1 : 0);
     w.F64("group.esel_pct", g.esel_pct.value_or(0.0));
     w.VectorD("group.joint_rmse", g.joint_rmse);
@@ -181,6 +187,8 @@ MethodRun DeserializeRun(const std::string& bytes, const std::string& source) {
     g.rms = r.F64("group.rms");
     g.enorm_mean = r.F64("group.enorm_mean");
     g.enorm_std = r.F64("group.enorm_std");
+    g.mae_deg = r.F64("group.mae_deg");
+    g.all_views = r.I64("group.all_views") != 0;
     const bool has_esel = r.I64("group.has_esel") != 0;
     const double esel = r.F64("group.esel_pct");
     if (has_esel) g.esel_pct = esel;

@@ -24,6 +24,27 @@ double MinJerk(double u) {
 
 // A relaxed hand resting before the reach: fingers lightly curled, thumb
 // beside the index, so the grip aperture starts small.
+// Marginal SDs of RelaxedStart's draws (thumb; fingers: a shared 6-degree
+// curl and 3 degrees of their own), for the synergy model.
+constexpr double kVariedResidualDeg = 1;
+
+JointAngles RelaxedStartSynergy(std::mt19937_64& rng) {
+  JointAngles sd;
+  sd << 4, 3, 4, 5, 0, 0, 2, 0, 0, 2, 0, 0, 2, 0, 0, 2;
+  for (int f = 0; f < 4; ++f) sd[kIndexMcp + 3 * f] = sd[kIndexPip + 3 * f] = std::hypot(6.0, 3.0);
+  JointAngles a = DrawSynergyDeviation(RestingSynergies(), sd, kVariedResidualDeg, rng);
+  a[kThumbCmcFlex] += 20;
+  a[kThumbCmcAbd] += 8;
+  a[kThumbMcp] += 10;
+  a[kThumbIp] += 15;
+  const double mcp[4] = {25, 30, 35, 40}, pip[4] = {30, 35, 40, 45};
+  for (int f = 0; f < 4; ++f) {
+    a[kIndexMcp + 3 * f] += mcp[f];
+    a[kIndexPip + 3 * f] += pip[f];
+  }
+  return ClampToLimits(a);
+}
+
 JointAngles RelaxedStart(std::mt19937_64& rng) {
   JointAngles a;
   const double curl = Normal(rng, 6);
@@ -64,6 +85,13 @@ bool ActionOptions::IsValid(std::string* error) const {
   else if (!(sensor_noise_deg >= 0 && sensor_noise_deg <= 30))
     e = "sensor_noise_deg must be in [0, 30], got " + std::to_string(sensor_noise_deg);
   else if (protocol == GraspProtocol::kPaper) scatter.IsValid(&e);
+  if (e.empty() && scatter_model == ScatterModel::kSynergy && protocol == GraspProtocol::kPaper) {
+    const double least = std::min({scatter.start_flex_deg / 2, scatter.final_contact_deg, scatter.final_other_deg});
+    if (scatter.residual_deg > least)
+      e = fmt::format("scatter residual_deg {} must not exceed the smallest per-angle SD it is part of ({}: half of "
+                      "start_flex_deg, final_contact_deg, final_other_deg)",
+                      scatter.residual_deg, least);
+  }
   if (error) *error = e;
   return e.empty();
 }
@@ -88,6 +116,24 @@ JointAngles RestingStart(double sd, std::mt19937_64& rng) {
     a[base] = mcp[f] + curl + Normal(rng, own);
     a[base + 1] = pip[f] + curl + Normal(rng, own);
     a[base + 2] = Normal(rng, sd / 2);
+  }
+  return ClampToLimits(a);
+}
+
+// RestingStart's marginal SDs (sd per flexion angle, sd / 2 per abduction)
+// drawn along the resting synergies.
+JointAngles RestingStartSynergy(double sd, double residual, std::mt19937_64& rng) {
+  JointAngles s = JointAngles::Constant(sd);
+  for (int i : {int(kThumbCmcAbd), int(kIndexAbd), int(kMiddleAbd), int(kRingAbd), int(kPinkyAbd)}) s[i] = sd / 2;
+  JointAngles a = DrawSynergyDeviation(RestingSynergies(), s, residual, rng);
+  a[kThumbCmcFlex] += 20;
+  a[kThumbCmcAbd] += 8;
+  a[kThumbMcp] += 10;
+  a[kThumbIp] += 15;
+  const double mcp[4] = {25, 30, 35, 40}, pip[4] = {30, 35, 40, 45};
+  for (int f = 0; f < 4; ++f) {
+    a[kIndexMcp + 3 * f] += mcp[f];
+    a[kIndexPip + 3 * f] += pip[f];
   }
   return ClampToLimits(a);
 }
@@ -154,15 +200,26 @@ GraspAction GeneratePaperAction(const HandModel& hand, const GraspClass& grasp, 
   // offset resting posture. Non-contact flexion shares one factor (half the
   // variance), as in RestingStart.
   JointAngles open = grasp.open, target = grasp.closed;
-  const double curl = Normal(rng, sc.final_other_deg / std::sqrt(2.0));
-  for (int d = 0; d < kNumDigits; ++d) {
-    const bool contact = grasp.MakesContact(Digit(d));
-    for (int i : DigitAngleIndices(Digit(d))) {
-      const double e = contact ? Normal(rng, sc.final_contact_deg)
-                               : IsFlexion(i) ? curl + Normal(rng, sc.final_other_deg / std::sqrt(2.0))
-                                              : Normal(rng, sc.final_other_deg);
-      open[i] += e;
-      target[i] += e;
+  if (options.scatter_model == ScatterModel::kSynergy) {
+    // The same marginal SDs, along the class's synergies (synergy.h).
+    JointAngles sd;
+    for (int d = 0; d < kNumDigits; ++d)
+      for (int i : DigitAngleIndices(Digit(d)))
+        sd[i] = grasp.MakesContact(Digit(d)) ? sc.final_contact_deg : sc.final_other_deg;
+    const JointAngles e = DrawSynergyDeviation(FinalPostureSynergies(grasp), sd, sc.residual_deg, rng);
+    open += e;
+    target += e;
+  } else {
+    const double curl = Normal(rng, sc.final_other_deg / std::sqrt(2.0));
+    for (int d = 0; d < kNumDigits; ++d) {
+      const bool contact = grasp.MakesContact(Digit(d));
+      for (int i : DigitAngleIndices(Digit(d))) {
+        const double e = contact ? Normal(rng, sc.final_contact_deg)
+                                 : IsFlexion(i) ? curl + Normal(rng, sc.final_other_deg / std::sqrt(2.0))
+                                                : Normal(rng, sc.final_other_deg);
+        open[i] += e;
+        target[i] += e;
+      }
     }
   }
   open = ClampToLimits(open);
@@ -170,7 +227,9 @@ GraspAction GeneratePaperAction(const HandModel& hand, const GraspClass& grasp, 
   act.object = PlaceObjectPaper(hand, grasp, sc, rng);
   act.final_posture = CloseOnObject(hand, grasp, act.object, open, target);
 
-  const JointAngles start = RestingStart(sc.start_flex_deg, rng);
+  const JointAngles start = options.scatter_model == ScatterModel::kSynergy
+                                ? RestingStartSynergy(sc.start_flex_deg, sc.residual_deg, rng)
+                                : RestingStart(sc.start_flex_deg, rng);
   // Peak aperture: 0.8 mm per mm of object size plus a margin, as in the
   // varied generator, with this trial's scatter; always wider than where
   // the hand starts and ends.
@@ -197,6 +256,7 @@ bool TrialScatter::IsValid(std::string* error) const {
   check("start_flex_deg", start_flex_deg, 20);
   check("final_contact_deg", final_contact_deg, 20);
   check("final_other_deg", final_other_deg, 20);
+  check("residual_deg", residual_deg, 20);
   if (error) *error = e;
   return e.empty();
 }
@@ -211,17 +271,37 @@ GraspAction GenerateAction(const HandModel& hand, const GraspClass& grasp, const
   // Object and the hand's intent for this trial. Draw order is fixed: the
   // same seed always gives the same action.
   const double size_mm = Uniform(rng, grasp.min_size_mm, grasp.max_size_mm);
+  const bool synergy = options.scatter_model == ScatterModel::kSynergy;
   JointAngles open = grasp.open;
-  for (int i = 0; i < kNumAngles; ++i) open[i] += Normal(rng, grasp.open_sd_deg);
+  if (synergy) {
+    // The same marginal SDs as the independent draws below, along the
+    // class's synergies (synergy.h).
+    const double open_residual = std::min(kVariedResidualDeg, grasp.open_sd_deg);
+    open += DrawSynergyDeviation(FinalPostureSynergies(grasp), JointAngles::Constant(grasp.open_sd_deg),
+                                 open_residual, rng);
+  } else {
+    for (int i = 0; i < kNumAngles; ++i) open[i] += Normal(rng, grasp.open_sd_deg);
+  }
   open = ClampToLimits(open);
   JointAngles target = grasp.closed;
-  const double curl = Normal(rng, grasp.curl_sd_deg);
-  for (int d = 0; d < kNumDigits; ++d) {
-    const std::vector<int> idx = DigitAngleIndices(Digit(d));
-    if (grasp.MakesContact(Digit(d))) continue;
-    for (int i : idx) {
-      const bool flex = d == 0 ? i != kThumbCmcAbd : (i - kIndexMcp) % 3 != 2;
-      target[i] += (flex ? curl : 0) + Normal(rng, flex ? grasp.rest_sd_deg : grasp.rest_sd_deg / 2);
+  if (synergy) {
+    JointAngles sd;
+    for (int i = 0; i < kNumAngles; ++i)
+      sd[i] = IsFlexion(i) ? std::hypot(grasp.curl_sd_deg, grasp.rest_sd_deg) : grasp.rest_sd_deg / 2;
+    const double rest_residual = std::min(kVariedResidualDeg, sd.minCoeff());
+    const JointAngles e = DrawSynergyDeviation(FinalPostureSynergies(grasp), sd, rest_residual, rng);
+    for (int d = 0; d < kNumDigits; ++d)
+      if (!grasp.MakesContact(Digit(d)))
+        for (int i : DigitAngleIndices(Digit(d))) target[i] += e[i];
+  } else {
+    const double curl = Normal(rng, grasp.curl_sd_deg);
+    for (int d = 0; d < kNumDigits; ++d) {
+      const std::vector<int> idx = DigitAngleIndices(Digit(d));
+      if (grasp.MakesContact(Digit(d))) continue;
+      for (int i : idx) {
+        const bool flex = d == 0 ? i != kThumbCmcAbd : (i - kIndexMcp) % 3 != 2;
+        target[i] += (flex ? curl : 0) + Normal(rng, flex ? grasp.rest_sd_deg : grasp.rest_sd_deg / 2);
+      }
     }
   }
   // Joints without a closing path (the LP index) hold their perturbed preshape.
@@ -232,7 +312,7 @@ GraspAction GenerateAction(const HandModel& hand, const GraspClass& grasp, const
   act.final_posture = CloseOnObject(hand, grasp, act.object, open, target);
 
   // Trajectory: start, widest posture, contact.
-  JointAngles start = RelaxedStart(rng);
+  JointAngles start = synergy ? RelaxedStartSynergy(rng) : RelaxedStart(rng);
   // Peak aperture grows with object size (about 0.8 mm per mm, Jeannerod).
   // The hand always opens wider than where it starts and ends.
   const double peak_mm = std::max({0.8 * size_mm + 40 + Normal(rng, 4), GripApertureMm(hand, start) + 12,

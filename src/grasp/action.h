@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "grasp/grasp_class.h"
+#include "grasp/synergy.h"
 #include "hand/hand_model.h"
 
 namespace grasptune {
@@ -34,6 +35,9 @@ struct TrialScatter {
   double start_flex_deg = 4;     // starting (resting) posture, per flexion angle
   double final_contact_deg = 3;  // planned final posture, per angle of a contact digit
   double final_other_deg = 5;    // final posture of the other digits, per angle
+  // ScatterModel::kSynergy: the part of each posture's SD independent per
+  // angle (the rest lies along the synergies of synergy.h).
+  double residual_deg = 1;
   bool IsValid(std::string* error) const;
 };
 
@@ -45,6 +49,9 @@ struct ActionOptions {
   // GenerateAction must then come from GraspClasses(kPaper).
   GraspProtocol protocol = GraspProtocol::kVaried;
   TrialScatter scatter;
+  // How the start and final postures scatter from action to action (both
+  // protocols): along postural synergies, or independently per angle.
+  ScatterModel scatter_model = ScatterModel::kSynergy;
   bool IsValid(std::string* error) const;
 };
 

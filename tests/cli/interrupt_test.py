@@ -106,7 +106,8 @@ train_interrupted(signal.SIGINT)
 train_interrupted(signal.SIGTERM)
 
 REPRODUCE = ["reproduce", "--hand", HAND, "--datasets", "paper", "--actions", "6", "--frames", "24",
-             "--views", "0,20,40", "--split", "2/1/3", "--components", "8", "--quick", "--repeats", "3", "--quiet"]
+             "--views", "0,20,40", "--split", "2/1/3", "--components", "8", "--quick", "--repeats", "3", "--quiet",
+             "--experiments", "DA-TEST,DV-TEST-1,DV-TEST-2"]
 
 
 def reproduce(name, extra=()):

@@ -79,6 +79,7 @@ def metrics(frames, esel):
         "rms": sum(e * e for e in err) / spread if spread > 0 else None,
         "enorm_mean": m,
         "enorm_std": math.sqrt(max(0.0, sum(e * e for e in err) / n - m * m)),
+        "mae_deg": sum(abs(a - b) for f in frames for a, b in zip(f["true"], f["est"])) / (n * ANGLES),
         "esel_pct": 100.0 * wrong / n if esel else None,
     }
 
@@ -176,17 +177,24 @@ def main(argv):
                 frames_of[fk] = (where0, sorted(keys))
             elif frames_of[fk][1] != sorted(keys):
                 ck.fail(f"{where}: test frames differ from those of {frames_of[fk][0]}")
+            # A row with view null holds every view of its class (ANY-VIEW:
+            # each test action seen from its own random azimuth).
+            pooled = any(row["view"] is None for row in run["rows"])
+            if pooled and e.get("test_views"):
+                ck.fail(f"{where}: rows over all views, yet test views {e.get('test_views')}")
             groups = {}
             for f in frames:
-                groups.setdefault((f["class"], f["view"]), []).append(f)
+                groups.setdefault((f["class"], None if pooled else f["view"]), []).append(f)
             if len(groups) != len(run["rows"]):
                 ck.fail(f"{where}: {len(groups)} groups in CSV, {len(run['rows'])} rows in JSON")
             for row in run["rows"]:
-                g = (row["class"], float(row["view"]))
+                g = (row["class"], None if row["view"] is None else float(row["view"]))
                 if g not in groups:
                     ck.fail(f"{where}: row {g} has no frames in the CSV")
                     continue
-                own = any(abs(v - g[1]) < 1e-6 for v in module_views)
+                own = g[1] is not None and any(abs(v - g[1]) < 1e-6 for v in module_views)
+                if pooled and any(abs(f["view"] - v) < 1e-6 for f in groups[g] for v in module_views):
+                    ck.fail(f"{where} {g}: a frame at a module's view in a test of views no module has")
                 esel = e["method"] in SELECTING and own
                 if (row["esel_pct"] is None) == esel:
                     ck.fail(f"{where} {g}: esel_pct {row['esel_pct']} where E_SEL "
@@ -194,19 +202,19 @@ def main(argv):
                 if e["method"] == "oracle" and row["esel_pct"] not in (None, 0, 0.0):
                     ck.fail(f"{where} {g}: oracle E_SEL {row['esel_pct']}")
                 got = metrics(groups[g], esel)
-                for k in ("frames", "rms", "enorm_mean", "enorm_std", "esel_pct"):
-                    ck.close(f"{where} {g[0]} {g[1]:g}", k, row[k], got[k])
+                for k in ("frames", "rms", "enorm_mean", "enorm_std", "mae_deg", "esel_pct"):
+                    ck.close(f"{where} {g[0]} {'any' if g[1] is None else f'{g[1]:g}'}", k, row[k], got[k])
                 per_row.setdefault(g, []).append(row)
         # The summary: mean and sample sd over the runs.
         if len(e["summary"]) != len(per_row):
             ck.fail(f"{where0}: {len(e['summary'])} summary rows, {len(per_row)} rows in the runs")
         for s in e["summary"]:
-            g = (s["class"], float(s["view"]))
+            g = (s["class"], None if s["view"] is None else float(s["view"]))
             rows = per_row.get(g, [])
             if len(rows) != len(e["runs"]):
                 ck.fail(f"{where0} {g}: summary over {len(rows)} runs")
                 continue
-            for k, src in (("rms", "rms"), ("enorm", "enorm_mean")):
+            for k, src in (("rms", "rms"), ("enorm", "enorm_mean"), ("mae_deg", "mae_deg")):
                 m, sd = mean_sd([r[src] for r in rows])
                 ck.close(f"{where0} summary {g}", k + "_mean", s[k + "_mean"], m)
                 ck.close(f"{where0} summary {g}", k + "_sd", s[k + "_sd"], sd)

@@ -78,6 +78,16 @@ TEST(Metrics, GroupsByClassThenViewAndConfusion) {
   EXPECT_EQ(c.counts[2][col], 1);
 }
 
+// Absolute errors 1, 0, 3 on angle 0 and, in the second frame, 2 on angle 5
+// and -4 on angle 9: (1 + 0 + 3 + 2 + 4) / (3 frames * 16 angles).
+TEST(Metrics, MeanAbsoluteErrorInDegreesOverEveryAngle) {
+  std::vector<Prediction> set = {P("PG", 0, 0, 1, "PG", 0), P("PG", 0, 2, 2, "PG", 0),
+                                 P("PG", 0, 4, 1, "WH", 0)};
+  set[1].estimate[5] = 2;
+  set[1].truth[9] = 4;
+  EXPECT_NEAR(ComputeGroupMetrics(set, true).mae_deg, 10.0 / 48.0, 1e-12);
+}
+
 TEST(Metrics, EmptySetIsAnError) { EXPECT_THROW(ComputeGroupMetrics({}, true), Error); }
 
 }  // namespace

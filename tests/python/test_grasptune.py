@@ -197,7 +197,8 @@ def test_soft_combination_and_single_image(data_file, model):
     one = model.estimate(ds.images[5])
     assert one.angles.shape == (1, 16)
     np.testing.assert_array_equal(one.angles[0], model.estimate(ds.images[:10]).angles[5])
-    soft = model.estimate(ds.images[:10], soft=1.0)
+    # A temperature far above the errors' differences: every module weighs in.
+    soft = model.estimate(ds.images[:10], soft=1e4)
     assert not np.array_equal(soft.angles, model.estimate(ds.images[:10]).angles)
     with pytest.raises(ValueError):
         model.estimate(ds.images[:1], soft=-1.0)
