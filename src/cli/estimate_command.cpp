@@ -1,10 +1,12 @@
 // grasptune estimate: joint angles, grasp class and viewpoint of new images.
 #include <cstdio>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "bank/module_bank.h"
+#include "bank/sequence_decoding.h"
 #include "bank/uncertainty.h"
 #include "cli/cli.h"
 #include "cli/report_pictures.h"
@@ -24,6 +26,8 @@ struct EstimateArgs {
   double soft = 0;
   int threads = 0, columns = 4;
   bool mixture = false;
+  bool sequence = false;
+  double sequence_view_cost = 4;
 };
 
 struct Inputs {
@@ -76,6 +80,16 @@ void RunEstimate(const EstimateArgs& a) {
     options.temperature = a.soft;
   }
   Estimates e = bank.Estimate(in.pixels.data(), in.names.size(), options);
+  std::optional<SequenceDecoding> decoded;
+  if (a.sequence) {
+    if (a.soft > 0) Fail("--sequence and --soft: choose one way of combining the modules");
+    SequenceOptions so;
+    so.error_scale = 0;  // from the sequence itself
+    so.view_step_cost = a.sequence_view_cost;
+    decoded = DecodeEstimatesAsSequence(bank, so, &e);
+    std::printf("sequence of %d frames: class %s (path cost %.4g)\n", e.size(), decoded->grasp_class.c_str(),
+                decoded->cost);
+  }
   const bool want_sd = !a.json.empty();
   const EstimateUncertainty u = want_sd ? ComputeUncertainty(bank, e, a.mixture) : EstimateUncertainty{};
 
@@ -132,8 +146,14 @@ void RunEstimate(const EstimateArgs& a) {
     out.push_back(std::move(row));
   }
   if (!a.csv.empty()) WriteFileAtomic(a.csv, csv);
-  if (!a.json.empty())
-    WriteFileAtomic(a.json, DumpJson(nlohmann::json{{"version", kVersion}, {"model", a.model}, {"estimates", out}}, 2) + "\n");
+  if (!a.json.empty()) {
+    nlohmann::json doc{{"version", kVersion}, {"model", a.model}, {"estimates", out}};
+    if (decoded)
+      doc["sequence"] = {{"grasp_class", decoded->grasp_class},
+                         {"cost", decoded->cost},
+                         {"view_step_cost", a.sequence_view_cost}};
+    WriteFileAtomic(a.json, DumpJson(doc, 2) + "\n");
+  }
   if (!a.render.empty()) {
     HandModel hand = HandModel::Load(a.hand.empty() ? HandModel::DefaultPath() : std::filesystem::path(a.hand));
     RenderOptions ro;
@@ -175,6 +195,14 @@ void AddEstimateCommand(CLI::App& app) {
   cmd->add_option("--columns", a->columns, "Images per row of the --render sheet")->capture_default_str();
   cmd->add_option("--hand", a->hand, "Hand model for --render (glTF; default data/hand/right.glb)");
   cmd->add_option("--soft", a->soft, "Soft combination of all modules with this temperature (0: off)");
+  cmd->add_flag("--sequence", a->sequence,
+                "Decode the inputs, in the order given, as one action: one grasp class for all, a view that moves at "
+                "most to a neighbouring module's between frames (Viterbi over the modules' reconstruction errors); "
+                "frame by frame (the paper's selection) without it");
+  cmd->add_option("--sequence-view-cost", a->sequence_view_cost,
+                  "With --sequence: the cost of a view step between frames, in units of the frames' median smallest "
+                  "error (inf: the view of the first frame throughout)")
+      ->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)");
   cmd->callback([a] { RunEstimate(*a); });
 }

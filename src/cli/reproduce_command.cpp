@@ -74,7 +74,11 @@ ReproduceDataset LoadDataset(const std::string& name, const GenerateOptions& g, 
   d.options_json = json;
   d.views = g.azimuths_deg;
   d.classes = g.classes;
-  const auto path = std::filesystem::path(a.cache) / fmt::format("{}-{:016x}.h5", name, Fnv1a64(json.data(), json.size()));
+  // The file name hashes the options and the code that generates them: a
+  // change of the generator (a scatter model, say) that keeps the options
+  // text must not reuse a data set of the old code.
+  const std::string key = json + "\n" + CodeIdentity();
+  const auto path = std::filesystem::path(a.cache) / fmt::format("{}-{:016x}.h5", name, Fnv1a64(key.data(), key.size()));
   d.file = path.string();
   if (std::filesystem::exists(path)) {
     try {
@@ -134,7 +138,8 @@ nlohmann::json RowJson(const GroupMetrics& g) {
           {"view", g.all_views ? nlohmann::json(nullptr) : nlohmann::json(g.view)},
           {"frames", g.frames},
           {"rms", Finite(g.rms)},       {"enorm_mean", g.enorm_mean}, {"enorm_std", g.enorm_std},
-          {"mae_deg", g.mae_deg},       {"esel_pct", OrNull(g.esel_pct)}};
+          {"mae_deg", g.mae_deg},       {"esel_pct", OrNull(g.esel_pct)},
+          {"action_class_pct", OrNull(g.action_class_pct)}};
 }
 
 void RunReproduce(const ReproduceArgs& a) {
@@ -338,6 +343,8 @@ void RunReproduce(const ReproduceArgs& a) {
                          {"mae_deg_sd", s.mae_sd},
                          {"esel_pct_mean", OrNull(s.esel_mean)},
                          {"esel_pct_sd", OrNull(s.esel_sd)},
+                         {"action_class_pct_mean", OrNull(s.action_class_mean)},
+                         {"action_class_pct_sd", OrNull(s.action_class_sd)},
                          {"paper", p ? nlohmann::json{{"rms", p->rms},
                                                       {"enorm_mean", p->enorm_mean},
                                                       {"enorm_std", p->enorm_std},
@@ -392,7 +399,7 @@ void AddReproduceCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--datasets", a->datasets, "Comma list of named data sets (default: all: paper, varied)");
   cmd->add_option("--methods", a->methods,
-                  "Comma list of methods (default: all: action-tuned, soft, oracle, global-mdn, ridge, knn, mean-pose)");
+                  "Comma list of methods (default: all: action-tuned, soft, sequence, oracle, global-mdn, ridge, knn, mean-pose)");
   cmd->add_option("--preset", a->presets,
                   "Comma list of presets of action-tuned: best, paper, no-<departure> (best with that one "
                   "departure from the paper switched off), or ablation (best, paper and every no-<departure>)")

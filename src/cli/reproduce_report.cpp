@@ -18,7 +18,7 @@
 namespace grasptune {
 namespace {
 
-enum class Metric { kRms, kEsel, kEnorm, kMae };
+enum class Metric { kRms, kEsel, kEnorm, kMae, kActionClass };
 
 struct Table {
   std::vector<std::string> header;
@@ -53,13 +53,18 @@ Table MakeTable(const std::vector<ReproduceEntry>& entries, const std::string& d
         t.header.push_back(RowLabel(e.spec, s.grasp_class, s.view, s.all_views));
       }
     }
-    if (metric == Metric::kEsel && !e.runs.front().run.selects) continue;
+    if ((metric == Metric::kEsel || metric == Metric::kActionClass) && !e.runs.front().run.selects) continue;
     std::vector<std::string> row{e.method.Label()};
     for (const auto& s : summary) {
       switch (metric) {
         case Metric::kRms: row.push_back(fmt::format("{:.3f} ± {:.3f}", s.rms_mean, s.rms_sd)); break;
         case Metric::kEnorm: row.push_back(fmt::format("{:.1f} ± {:.1f}", s.enorm_mean, s.enorm_sd)); break;
         case Metric::kMae: row.push_back(fmt::format("{:.2f} ± {:.2f}", s.mae_mean, s.mae_sd)); break;
+        case Metric::kActionClass:
+          row.push_back(s.action_class_mean
+                            ? fmt::format("{:.1f}% ± {:.1f}", *s.action_class_mean, *s.action_class_sd)
+                            : "-");
+          break;
         case Metric::kEsel:
           row.push_back(s.esel_mean ? fmt::format("{:.1f}% ± {:.1f}", *s.esel_mean, *s.esel_sd) : "-");
           break;
@@ -233,7 +238,8 @@ std::vector<std::string> WriteReport(const ReportContext& ctx, const std::vector
       "Methods, all on the same split, PCA features and test frames of a repeat: `action-tuned` (the bank of "
       "modules, selection by the forward models' reconstruction error; preset `best` = grasptune's defaults, "
       "`paper` = the paper's configuration), `soft` (every module's candidate weighted by softmax(-err/T), T chosen "
-      "on validation), `oracle` (the candidate of the frame's own module: the bound of selection), `global-mdn` "
+      "on validation), `sequence` (the modules decoded over each whole test action by Viterbi: one class per action, "
+      "a view that moves at most to a neighbouring module's between frames, its cost chosen on validation), `oracle` (the candidate of the frame's own module: the bound of selection), `global-mdn` "
       "(one MDN on the pooled training frames, the same grid: no action tuning), `ridge` (one linear map on the "
       "pooled training frames, lambda chosen on validation), `knn` (k nearest training frames in feature space, k "
       "chosen on validation), `mean-pose` (the training mean).\n\n"
@@ -277,6 +283,9 @@ std::vector<std::string> WriteReport(const ReportContext& ctx, const std::vector
       if (spec.esel_applies)
         md += "\nE_SEL (mean ± sd over repeats):\n\n" +
               MarkdownTable(MakeTable(entries, d.name, spec.name, Metric::kEsel));
+      md += "\nPer-action class accuracy (% of test actions whose frames select the true class in the majority; "
+            "methods that select a module; mean ± sd over repeats):\n\n" +
+            MarkdownTable(MakeTable(entries, d.name, spec.name, Metric::kActionClass));
       md += "\nMean absolute error per angle in degrees (over frames and the 16 angles; mean ± sd over "
             "repeats; the paper gives no such figure):\n\n" +
             MarkdownTable(MakeTable(entries, d.name, spec.name, Metric::kMae));

@@ -15,7 +15,8 @@ namespace {
 // The registration: name -> factory, in table order.
 const std::vector<std::pair<std::string, std::function<std::unique_ptr<Baseline>()>>>& Registry() {
   static const std::vector<std::pair<std::string, std::function<std::unique_ptr<Baseline>()>>> table = {
-      {"soft", MakeSoftBaseline},         {"oracle", MakeOracleBaseline}, {"global-mdn", MakeGlobalMdnBaseline},
+      {"soft", MakeSoftBaseline},         {"sequence", MakeSequenceBaseline},
+      {"oracle", MakeOracleBaseline},     {"global-mdn", MakeGlobalMdnBaseline},
       {"ridge", MakeRidgeBaseline},       {"knn", MakeKnnBaseline},       {"mean-pose", MakeMeanPoseBaseline},
   };
   return table;

@@ -16,6 +16,12 @@
 //               selection (needs the trained bank; E_SEL 0 by construction);
 //               on a view without a module (DV-TEST-2) the module of the same
 //               class at the nearest view
+//   sequence    the modules decoded over each whole test action (bank/
+//               sequence_decoding.h: one class per action, a view that moves
+//               at most to a neighbouring module's per frame), each frame's
+//               candidate from its decoded module; the error scale is the
+//               median smallest validation error, the view step cost from a
+//               grid, lowest validation error over the validation actions
 //   soft        every module's candidate weighted by softmax(-err / T), err
 //               the forward model's reconstruction error; T = c * (median
 //               smallest validation error), c from a grid, lowest validation
@@ -39,6 +45,9 @@ struct BaselineFitData {
   Eigen::MatrixXd x_train, t_train, x_val, t_val;  // pooled over the experiment's modules
   // Module index (in `bank`) of each validation frame's own module.
   std::vector<int> val_module;
+  // Sequence id of each validation frame: the frames of one action seen from
+  // one view share it and lie in frame order (sequence).
+  std::vector<int> val_sequence;
   const ModuleBank* bank = nullptr;      // the trained action-tuned bank (oracle, soft)
   const BankTrainOptions* train = nullptr;  // grid and training options (global-mdn)
   uint64_t seed = 1;
@@ -52,6 +61,9 @@ struct BaselineTestData {
   // the nearest view (the first such module on a tie): what oracle uses on
   // views without a module (DV-TEST-2).
   std::vector<int> nearest_module;
+  // N, the test action (seen from one view) each frame belongs to; its frames
+  // lie in frame order (sequence: which frames form a whole action).
+  std::vector<int> sequence;
 };
 
 struct BaselineOutput {
@@ -81,6 +93,7 @@ std::unique_ptr<Baseline> MakeKnnBaseline();
 std::unique_ptr<Baseline> MakeGlobalMdnBaseline();
 std::unique_ptr<Baseline> MakeOracleBaseline();
 std::unique_ptr<Baseline> MakeSoftBaseline();
+std::unique_ptr<Baseline> MakeSequenceBaseline();
 
 // Mean squared error per frame (sum over the 16 angles) of `estimate`.
 double MeanSquaredError(const Eigen::MatrixXd& estimate, const Eigen::MatrixXd& truth);

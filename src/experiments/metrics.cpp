@@ -50,6 +50,22 @@ GroupMetrics ComputeGroupMetrics(const std::vector<Prediction>& set, bool esel_a
   // Scalar loop: GCC 12 warns falsely inside Eigen's vectorised cwiseSqrt here.
   for (int j = 0; j < kNumAngles; ++j) m.joint_rmse[j] = std::sqrt(joint_sq[j] / n);
   if (esel_applies) m.esel_pct = 100.0 * wrong / n;
+  const bool selects = std::none_of(set.begin(), set.end(), [](const Prediction& p) { return p.selected_class.empty(); });
+  if (selects) {
+    // Per action: votes per selected class.
+    std::map<int, std::map<std::string, int>> votes;
+    for (const auto& p : set) ++votes[p.action][p.selected_class];
+    int right = 0;
+    for (const auto& [action, v] : votes) {
+      const std::string& truth = set.front().true_class;
+      const int own = v.count(truth) ? v.at(truth) : 0;
+      bool majority = own > 0;
+      for (const auto& [cls, count] : v)
+        if (cls != truth && count >= own) majority = false;
+      right += majority;
+    }
+    m.action_class_pct = 100.0 * right / double(votes.size());
+  }
   return m;
 }
 

@@ -4,6 +4,8 @@
 //   RMS    = sum ||t - t_hat||^2 / sum ||t - t_bar||^2, t_bar the set's mean pose;
 //   MAE    = mean |t_i - t_hat_i| over frames and the 16 angles, degrees (what
 //            a user reads; not a figure of the paper);
+//   ACTION = % of the set's actions whose frames select the true class in the
+//            majority (methods that select a module; a tie counts as wrong);
 //   E_SEL  = % of frames whose own module (same class and view) did not give
 //            the lowest error; undefined when the set has no own module.
 // Also per-joint RMSE and the selection confusion matrix.
@@ -36,6 +38,7 @@ struct GroupMetrics {
   double enorm_mean = 0, enorm_std = 0;
   double mae_deg = 0;
   std::optional<double> esel_pct;  // empty where E_SEL does not apply
+  std::optional<double> action_class_pct;  // empty where the method selects no module
   JointAngles joint_rmse = JointAngles::Zero();
 };
 

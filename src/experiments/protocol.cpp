@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -202,14 +203,30 @@ std::vector<MethodRun> RunRepeat(const ExperimentFrames& frames, const std::stri
     test.own_module.push_back(own);
     test.nearest_module.push_back(nearest);
   }
+  {
+    // One sequence per test action and view (its frames are in frame order:
+    // data set order is class, action, view, frame).
+    std::map<std::tuple<int, int, float, float>, int> ids;
+    for (size_t i : test_rows) {
+      const auto key = std::make_tuple(test_data.grasp_class[i], test_data.action[i], test_data.view_azimuth_deg[i],
+                                       test_data.view_elevation_deg[i]);
+      test.sequence.push_back(ids.emplace(key, int(ids.size())).first->second);
+    }
+  }
 
   BaselineFitData fit;
   fit.x_train = StackRows(prep.modules, &ModuleData::x_train);
   fit.t_train = StackRows(prep.modules, &ModuleData::t_train);
   fit.x_val = StackRows(prep.modules, &ModuleData::x_val);
   fit.t_val = StackRows(prep.modules, &ModuleData::t_val);
-  for (size_t m = 0; m < prep.modules.size(); ++m)
+  for (size_t m = 0; m < prep.modules.size(); ++m) {
     fit.val_module.insert(fit.val_module.end(), size_t(prep.modules[m].x_val.rows()), int(m));
+    // A module's validation frames of one action are one sequence.
+    std::map<int, int> ids;
+    const int base = int(fit.val_sequence.size());
+    for (size_t row : prep.validation_rows[m])
+      fit.val_sequence.push_back(base + ids.emplace(data.action[row], int(ids.size())).first->second);
+  }
   const BankTrainOptions best_options = options.TrainOptions("best");
   fit.train = &best_options;
   fit.seed = seed;
@@ -258,8 +275,8 @@ std::vector<SummaryRow> Summarize(const std::vector<const MethodRun*>& runs) {
   std::vector<SummaryRow> out;
   for (size_t g = 0; g < runs.front()->groups.size(); ++g) {
     const GroupMetrics& first = runs.front()->groups[g];
-    std::vector<double> rms, enorm, enorm_std, mae, esel;
-    bool has_esel = true;
+    std::vector<double> rms, enorm, enorm_std, mae, esel, action_class;
+    bool has_esel = true, has_action_class = true;
     for (const MethodRun* r : runs) {
       if (r->groups.size() != runs.front()->groups.size()) Fail("summary: repeats with different rows");
       const GroupMetrics& m = r->groups[g];
@@ -273,6 +290,10 @@ std::vector<SummaryRow> Summarize(const std::vector<const MethodRun*>& runs) {
         esel.push_back(*m.esel_pct);
       else
         has_esel = false;
+      if (m.action_class_pct)
+        action_class.push_back(*m.action_class_pct);
+      else
+        has_action_class = false;
     }
     SummaryRow s;
     s.grasp_class = first.grasp_class;
@@ -289,6 +310,12 @@ std::vector<SummaryRow> Summarize(const std::vector<const MethodRun*>& runs) {
       MeanSd(esel, &mean, &sd);
       s.esel_mean = mean;
       s.esel_sd = sd;
+    }
+    if (has_action_class) {
+      double mean, sd;
+      MeanSd(action_class, &mean, &sd);
+      s.action_class_mean = mean;
+      s.action_class_sd = sd;
     }
     out.push_back(s);
   }

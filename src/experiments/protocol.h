@@ -92,6 +92,7 @@ struct SummaryRow {
   double enorm_std_mean = 0;            // mean over repeats of the per-frame std
   double mae_mean = 0, mae_sd = 0;      // of the per-repeat mean absolute angle error, degrees
   std::optional<double> esel_mean, esel_sd;
+  std::optional<double> action_class_mean, action_class_sd;
 };
 // `runs` are the repeats of one method; rows match by (class, view). Throws
 // Error when the repeats do not have the same rows.

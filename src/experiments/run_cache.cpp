@@ -16,7 +16,8 @@ namespace grasptune {
 namespace {
 
 constexpr const char* kRunKind = "reproduce-run";
-// 2: groups carry mae_deg and all_views; experiments their view sources.
+// 2: groups carry mae_deg, all_views and the per-action class accuracy;
+// experiments their view sources.
 constexpr int64_t kRunFormat = 2;
 
 void StrList(ArchiveWriter& w, const std::string& key, const std::vector<std::string>& v) {
@@ -120,6 +121,8 @@ std::string SerializeRun(const MethodRun& run) {
     w.F64("group.enorm_std", g.enorm_std);
     w.F64("group.mae_deg", g.mae_deg);
     w.I64("group.all_views", g.all_views ? 1 : 0);
+    w.I64("group.has_action_class", g.action_class_pct ? 1 : 0);
+    w.F64("group.action_class_pct", g.action_class_pct.value_or(0.0));
     w.I64("group.has_esel", g.esel_pct ? 1 : 0);
     w.F64("group.esel_pct", g.esel_pct.value_or(0.0));
     w.VectorD("group.joint_rmse", g.joint_rmse);
@@ -189,6 +192,9 @@ MethodRun DeserializeRun(const std::string& bytes, const std::string& source) {
     g.enorm_std = r.F64("group.enorm_std");
     g.mae_deg = r.F64("group.mae_deg");
     g.all_views = r.I64("group.all_views") != 0;
+    const bool has_action_class = r.I64("group.has_action_class") != 0;
+    const double action_class = r.F64("group.action_class_pct");
+    if (has_action_class) g.action_class_pct = action_class;
     const bool has_esel = r.I64("group.has_esel") != 0;
     const double esel = r.F64("group.esel_pct");
     if (has_esel) g.esel_pct = esel;

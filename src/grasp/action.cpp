@@ -275,10 +275,10 @@ GraspAction GenerateAction(const HandModel& hand, const GraspClass& grasp, const
   JointAngles open = grasp.open;
   if (synergy) {
     // The same marginal SDs as the independent draws below, along the
-    // class's synergies (synergy.h).
+    // synergies of a hand's free posture (fingers together, the thumb apart:
+    // synergy.h); the contact synergies belong to the final posture.
     const double open_residual = std::min(kVariedResidualDeg, grasp.open_sd_deg);
-    open += DrawSynergyDeviation(FinalPostureSynergies(grasp), JointAngles::Constant(grasp.open_sd_deg),
-                                 open_residual, rng);
+    open += DrawSynergyDeviation(RestingSynergies(), JointAngles::Constant(grasp.open_sd_deg), open_residual, rng);
   } else {
     for (int i = 0; i < kNumAngles; ++i) open[i] += Normal(rng, grasp.open_sd_deg);
   }

@@ -4,18 +4,24 @@
 
 #include <fmt/format.h>
 
+#include "grasp/digit_angles.h"
 #include "grasp/sampling.h"
 #include "util/error.h"
 
 namespace grasptune {
 namespace {
 
+// The weight of the second and third synergies against the first: Mason,
+// Gomez & Ebner 2001 (J Neurophysiol 86:2896) found the first eigenposture of
+// reach-to-grasp to hold 97.3% of the variance and the second 1.9%.
+constexpr double kMinorWeight = 1.9 / 97.3;
+
 constexpr int kFingerMcp[4] = {kIndexMcp, kMiddleMcp, kRingMcp, kPinkyMcp};
 
 // MCP flexion up, PIP (and the thumb's IP) down: the finger tip stays near
 // where it was (Cole & Abbs 1986).
 Synergy Reciprocal() {
-  Synergy s{"mcp-pip", JointAngles::Zero(), 1};
+  Synergy s{"mcp-pip", JointAngles::Zero(), kMinorWeight};
   s.loading[kThumbMcp] = 1;
   s.loading[kThumbIp] = -1;
   for (int m : kFingerMcp) {
@@ -29,7 +35,7 @@ Synergy Reciprocal() {
 // the middle finger: positive abduction of each, by the angle convention)
 // with the thumb abducted; the middle finger moves least.
 Synergy Spread() {
-  Synergy s{"spread", JointAngles::Zero(), 1};
+  Synergy s{"spread", JointAngles::Zero(), kMinorWeight};
   s.loading[kThumbCmcAbd] = 1;
   s.loading[kIndexAbd] = 1;
   s.loading[kMiddleAbd] = 0.5;
@@ -50,18 +56,34 @@ ScatterModel StringToScatterModel(const std::string& s) {
   Fail("unknown scatter model '{}' (known: synergy, independent)", s);
 }
 
+// `s` with its loadings kept on the digits that touch the object (contact)
+// or on the others.
+Synergy OnDigits(Synergy s, const GraspClass& grasp, bool contact, const std::string& name, double weight) {
+  for (int d = 0; d < kNumDigits; ++d)
+    if (grasp.MakesContact(Digit(d)) != contact)
+      for (int i : DigitAngleIndices(Digit(d))) s.loading[i] = 0;
+  s.name = name;
+  s.weight = weight;
+  return s;
+}
+
 std::vector<Synergy> FinalPostureSynergies(const GraspClass& grasp) {
   Synergy closing{"closing", grasp.closed - grasp.open, 1};
   const double peak = closing.loading.cwiseAbs().maxCoeff();
   if (peak > 0) closing.loading /= peak;
-  return {closing, Reciprocal(), Spread()};
+  const Synergy reciprocal = Reciprocal();
+  return {OnDigits(closing, grasp, false, "closing", 1),
+          OnDigits(reciprocal, grasp, true, "contact-mcp-pip", 1),
+          OnDigits(closing, grasp, true, "contact-closing", kMinorWeight),
+          OnDigits(reciprocal, grasp, false, "mcp-pip", kMinorWeight),
+          Spread()};
 }
 
 std::vector<Synergy> RestingSynergies() {
-  Synergy curl{"curl", JointAngles::Zero(), 1};
-  curl.loading[kThumbCmcFlex] = curl.loading[kThumbMcp] = curl.loading[kThumbIp] = 1;
+  Synergy curl{"curl", JointAngles::Zero(), 1}, thumb{"thumb-flexion", JointAngles::Zero(), 1};
   for (int m : kFingerMcp) curl.loading[m] = curl.loading[m + 1] = 1;
-  return {curl, Reciprocal(), Spread()};
+  thumb.loading[kThumbCmcFlex] = thumb.loading[kThumbMcp] = thumb.loading[kThumbIp] = 1;
+  return {curl, thumb, Reciprocal(), Spread()};
 }
 
 Eigen::Matrix<double, kNumAngles, Eigen::Dynamic> SynergyDirections(const std::vector<Synergy>& synergies,

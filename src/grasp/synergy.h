@@ -37,15 +37,23 @@ struct Synergy {
   double weight = 1;                          // relative variance (w_k)
 };
 
-// The synergies of a class's planned final posture: its closing direction
-// (closed - open: the grasp made a little tighter or looser), the reciprocal
-// MCP / PIP shift of Cole & Abbs (MCP +, PIP and thumb IP -) and the spread
-// of the fingers with the thumb's abduction. Every angle loads on at least
-// one of them.
+// The synergies of a class's planned final posture, two major ones (weight 1)
+// and three minor ones (weight 1.9 / 97.3: Mason et al. 2001 found the first
+// two eigenpostures of reach-to-grasp to hold 97.3% and 1.9% of the
+// variance). Major: the digits that do not touch the object close a little
+// more or less together (the class's closing direction, closed - open, on
+// their angles); the digits that touch it shift MCP against PIP (and the
+// thumb MCP against its IP), which keeps the contact point (Cole & Abbs
+// 1986; a closing of theirs would be stopped by the object). Minor: the
+// closing of the contact digits, the MCP / PIP shift of the others, and the
+// spread of the fingers with the thumb's abduction (the only synergy of the
+// abduction angles, which the closing leaves nearly still).
 std::vector<Synergy> FinalPostureSynergies(const GraspClass& grasp);
-// The synergies of the resting posture before the reach: all flexion angles
-// together (a more or less relaxed hand), the reciprocal MCP / PIP shift and
-// the spread.
+// The synergies of the resting posture before the reach, two major ones: the
+// fingers' MCP and PIP flexion together (a more or less relaxed hand:
+// neighbouring MCP and PIP flexion correlate strongly, Santello et al.
+// 1998) and the thumb's flexion apart from them; two minor ones: the
+// reciprocal MCP / PIP shift and the spread.
 std::vector<Synergy> RestingSynergies();
 
 // The K synergy directions (columns, degrees per unit draw) for these SDs.

@@ -25,7 +25,7 @@ double Rms(const Eigen::MatrixXd& est, const Eigen::MatrixXd& t) {
 }
 
 TEST(Baselines, RegistryKnowsEveryMethod) {
-  const std::vector<std::string> want{"soft", "oracle", "global-mdn", "ridge", "knn", "mean-pose"};
+  const std::vector<std::string> want{"soft", "sequence", "oracle", "global-mdn", "ridge", "knn", "mean-pose"};
   EXPECT_EQ(BaselineNames(), want);
   for (const auto& n : want) EXPECT_EQ(MakeBaseline(n)->name(), n);
   EXPECT_THROW(MakeBaseline("svm"), Error);
@@ -116,6 +116,7 @@ TEST(Baselines, BankMethodsNeedABank) {
   d.t_val = Eigen::MatrixXd::Zero(2, kNumAngles);
   EXPECT_THROW(MakeBaseline("oracle")->Fit(d), Error);
   EXPECT_THROW(MakeBaseline("soft")->Fit(d), Error);
+  EXPECT_THROW(MakeBaseline("sequence")->Fit(d), Error);
   EXPECT_THROW(MakeBaseline("global-mdn")->Fit(d), Error);
 }
 

@@ -7,7 +7,7 @@ come only from the run's test actions and that every method of a repeat
 predicts the same frames, each once.
 
 Usage: /usr/bin/python3 tests/experiments/check_results.py OUT_DIR [--allow-subset]
-  --allow-subset  do not require all seven methods (a run with --methods)
+  --allow-subset  do not require every method (a run with --methods)
 """
 import csv
 import json
@@ -15,8 +15,8 @@ import math
 import os
 import sys
 
-METHODS = ["action-tuned", "soft", "oracle", "global-mdn", "ridge", "knn", "mean-pose"]
-SELECTING = {"action-tuned", "soft", "oracle"}
+METHODS = ["action-tuned", "soft", "sequence", "oracle", "global-mdn", "ridge", "knn", "mean-pose"]
+SELECTING = {"action-tuned", "soft", "sequence", "oracle"}
 ANGLES = 16
 TOL = 1e-4
 
@@ -74,8 +74,21 @@ def metrics(frames, esel):
     wrong = sum(1 for f in frames
                 if f["selected_class"] != f["class"] or f["selected_view"] is None
                 or abs(f["selected_view"] - f["view"]) > 1e-6)
+    action_class = None
+    if all(f["selected_class"] != "" for f in frames):
+        votes = {}
+        for f in frames:
+            v = votes.setdefault(f["action"], {})
+            v[f["selected_class"]] = v.get(f["selected_class"], 0) + 1
+        truth = frames[0]["class"]
+        right = 0
+        for v in votes.values():
+            own = v.get(truth, 0)
+            right += own > 0 and all(c == truth or k < own for c, k in v.items())
+        action_class = 100.0 * right / len(votes)
     return {
         "frames": n,
+        "action_class_pct": action_class,
         "rms": sum(e * e for e in err) / spread if spread > 0 else None,
         "enorm_mean": m,
         "enorm_std": math.sqrt(max(0.0, sum(e * e for e in err) / n - m * m)),
@@ -202,7 +215,7 @@ def main(argv):
                 if e["method"] == "oracle" and row["esel_pct"] not in (None, 0, 0.0):
                     ck.fail(f"{where} {g}: oracle E_SEL {row['esel_pct']}")
                 got = metrics(groups[g], esel)
-                for k in ("frames", "rms", "enorm_mean", "enorm_std", "mae_deg", "esel_pct"):
+                for k in ("frames", "rms", "enorm_mean", "enorm_std", "mae_deg", "esel_pct", "action_class_pct"):
                     ck.close(f"{where} {g[0]} {'any' if g[1] is None else f'{g[1]:g}'}", k, row[k], got[k])
                 per_row.setdefault(g, []).append(row)
         # The summary: mean and sample sd over the runs.
@@ -218,6 +231,14 @@ def main(argv):
                 m, sd = mean_sd([r[src] for r in rows])
                 ck.close(f"{where0} summary {g}", k + "_mean", s[k + "_mean"], m)
                 ck.close(f"{where0} summary {g}", k + "_sd", s[k + "_sd"], sd)
+            ac = [r["action_class_pct"] for r in rows]
+            if any(v is None for v in ac):
+                if s["action_class_pct_mean"] is not None:
+                    ck.fail(f"{where0} summary {g}: per-action class accuracy where a run has none")
+            else:
+                m, sd = mean_sd(ac)
+                ck.close(f"{where0} summary {g}", "action_class_pct_mean", s["action_class_pct_mean"], m)
+                ck.close(f"{where0} summary {g}", "action_class_pct_sd", s["action_class_pct_sd"], sd)
             es = [r["esel_pct"] for r in rows]
             if any(v is None for v in es):
                 if s["esel_pct_mean"] is not None or s["esel_pct_sd"] is not None:

@@ -88,6 +88,23 @@ TEST(Metrics, MeanAbsoluteErrorInDegreesOverEveryAngle) {
   EXPECT_NEAR(ComputeGroupMetrics(set, true).mae_deg, 10.0 / 48.0, 1e-12);
 }
 
+// Action 0: PG, PG, WH selected (majority PG: right); action 1: PG, WH (a
+// tie: wrong); action 2: WH (wrong). One of three actions right.
+TEST(Metrics, PerActionClassAccuracyByMajority) {
+  std::vector<Prediction> set;
+  const std::pair<int, const char*> frames[] = {{0, "PG"}, {0, "PG"}, {0, "WH"}, {1, "PG"}, {1, "WH"}, {2, "WH"}};
+  for (const auto& [action, selected] : frames) {
+    set.push_back(P("PG", 0, 0, 0, selected, 0));
+    set.back().action = action;
+  }
+  GroupMetrics m = ComputeGroupMetrics(set, true);
+  ASSERT_TRUE(m.action_class_pct.has_value());
+  EXPECT_NEAR(*m.action_class_pct, 100.0 / 3.0, 1e-12);
+  // A method that selects no module has no such figure.
+  for (auto& p : set) p.selected_class.clear();
+  EXPECT_FALSE(ComputeGroupMetrics(set, false).action_class_pct.has_value());
+}
+
 TEST(Metrics, EmptySetIsAnError) { EXPECT_THROW(ComputeGroupMetrics({}, true), Error); }
 
 }  // namespace
