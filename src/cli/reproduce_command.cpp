@@ -399,7 +399,7 @@ void AddReproduceCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--datasets", a->datasets, "Comma list of named data sets (default: all: paper, varied)");
   cmd->add_option("--methods", a->methods,
-                  "Comma list of methods (default: all: action-tuned, soft, sequence, oracle, global-mdn, ridge, knn, mean-pose)");
+                  "Comma list of methods (default: all: action-tuned, soft, sequence, fallback, oracle, global-mdn, ridge, knn, mean-pose)");
   cmd->add_option("--preset", a->presets,
                   "Comma list of presets of action-tuned: best, paper, no-<departure> (best with that one "
                   "departure from the paper switched off), or ablation (best, paper and every no-<departure>)")

@@ -16,6 +16,7 @@ namespace {
 const std::vector<std::pair<std::string, std::function<std::unique_ptr<Baseline>()>>>& Registry() {
   static const std::vector<std::pair<std::string, std::function<std::unique_ptr<Baseline>()>>> table = {
       {"soft", MakeSoftBaseline},         {"sequence", MakeSequenceBaseline},
+      {"fallback", MakeFallbackBaseline},
       {"oracle", MakeOracleBaseline},     {"global-mdn", MakeGlobalMdnBaseline},
       {"ridge", MakeRidgeBaseline},       {"knn", MakeKnnBaseline},       {"mean-pose", MakeMeanPoseBaseline},
   };

@@ -22,6 +22,9 @@
 //               candidate from its decoded module; the error scale is the
 //               median smallest validation error, the view step cost from a
 //               grid, lowest validation error over the validation actions
+//   fallback    the action-tuned selection, but where every module's error
+//               exceeds the largest on its own validation frames (a frame no
+//               module recognises: an unseen view), the pooled ridge estimate
 //   soft        every module's candidate weighted by softmax(-err / T), err
 //               the forward model's reconstruction error; T = c * (median
 //               smallest validation error), c from a grid, lowest validation
@@ -94,6 +97,7 @@ std::unique_ptr<Baseline> MakeGlobalMdnBaseline();
 std::unique_ptr<Baseline> MakeOracleBaseline();
 std::unique_ptr<Baseline> MakeSoftBaseline();
 std::unique_ptr<Baseline> MakeSequenceBaseline();
+std::unique_ptr<Baseline> MakeFallbackBaseline();
 
 // Mean squared error per frame (sum over the 16 angles) of `estimate`.
 double MeanSquaredError(const Eigen::MatrixXd& estimate, const Eigen::MatrixXd& truth);

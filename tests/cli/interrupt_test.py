@@ -145,29 +145,29 @@ check("interrupted (SIGINT)" in stderr, "reproduce, SIGINT: a message on stderr"
 check(temporaries(resumed) == [], f"reproduce, SIGINT: no temporary left ({temporaries(resumed)})")
 check(not os.path.exists(os.path.join(resumed, "out", "results.json")), "reproduce, SIGINT: no results.json")
 finished = [f for f in files_under(os.path.join(resumed, "cache")) if f.endswith(".run")]
-check(0 < len(finished) < 81, f"reproduce, SIGINT: some but not all of the 81 runs finished ({len(finished)})")
+check(0 < len(finished) < 90, f"reproduce, SIGINT: some but not all of the 90 runs finished ({len(finished)})")
 
 # The rerun recomputes only what was not finished; a third reuses everything.
 again = subprocess.run(**reproduce("resumed"), capture_output=True, text=True)
 check(again.returncode == 0, f"resumed reproduce exits 0 ({again.stderr[-500:]})")
 check(f"reused {len(finished)} runs" in again.stdout, f"the rerun reuses the {len(finished)} finished runs")
 third = subprocess.run(**reproduce("resumed"), capture_output=True, text=True)
-check(third.returncode == 0 and "reused 81 runs" in third.stdout and "computed 0" in third.stdout,
-      "a third run reuses all 81 runs and computes none")
+check(third.returncode == 0 and "reused 90 runs" in third.stdout and "computed 0" in third.stdout,
+      "a third run reuses all 90 runs and computes none")
 
 ref = os.path.join(WORK, "fresh", "out")
 got = os.path.join(resumed, "out")
 check(without_timings(os.path.join(got, "results.json")) == without_timings(os.path.join(ref, "results.json")),
       "results.json of the resumed run equals the fresh run's, timings aside")
 csvs = [f for f in files_under(ref) if f.endswith(".csv")]
-check(len(csvs) == 81 and files_under(got) == files_under(ref), "the same files as the fresh run")
+check(len(csvs) == 90 and files_under(got) == files_under(ref), "the same files as the fresh run")
 _, mismatch, errors = filecmp.cmpfiles(ref, got, csvs + [f for f in files_under(ref) if f.endswith(".png")],
                                        shallow=False)
 check(mismatch == [] and errors == [], f"every CSV and picture byte for byte the fresh run's ({mismatch + errors})")
 
 # --fresh recomputes every run.
 forced = subprocess.run(**reproduce("resumed", ["--fresh"]), capture_output=True, text=True)
-check(forced.returncode == 0 and "reused 0 runs" in forced.stdout and "computed 81" in forced.stdout,
+check(forced.returncode == 0 and "reused 0 runs" in forced.stdout and "computed 90" in forced.stdout,
       "--fresh recomputes every run")
 
 if failures:

@@ -25,7 +25,8 @@ double Rms(const Eigen::MatrixXd& est, const Eigen::MatrixXd& t) {
 }
 
 TEST(Baselines, RegistryKnowsEveryMethod) {
-  const std::vector<std::string> want{"soft", "sequence", "oracle", "global-mdn", "ridge", "knn", "mean-pose"};
+  const std::vector<std::string> want{"soft",       "sequence", "fallback", "oracle",
+                                      "global-mdn", "ridge",    "knn",      "mean-pose"};
   EXPECT_EQ(BaselineNames(), want);
   for (const auto& n : want) EXPECT_EQ(MakeBaseline(n)->name(), n);
   EXPECT_THROW(MakeBaseline("svm"), Error);
@@ -117,6 +118,7 @@ TEST(Baselines, BankMethodsNeedABank) {
   EXPECT_THROW(MakeBaseline("oracle")->Fit(d), Error);
   EXPECT_THROW(MakeBaseline("soft")->Fit(d), Error);
   EXPECT_THROW(MakeBaseline("sequence")->Fit(d), Error);
+  EXPECT_THROW(MakeBaseline("fallback")->Fit(d), Error);
   EXPECT_THROW(MakeBaseline("global-mdn")->Fit(d), Error);
 }
 

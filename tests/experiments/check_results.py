@@ -15,8 +15,8 @@ import math
 import os
 import sys
 
-METHODS = ["action-tuned", "soft", "sequence", "oracle", "global-mdn", "ridge", "knn", "mean-pose"]
-SELECTING = {"action-tuned", "soft", "sequence", "oracle"}
+METHODS = ["action-tuned", "soft", "sequence", "fallback", "oracle", "global-mdn", "ridge", "knn", "mean-pose"]
+SELECTING = {"action-tuned", "soft", "sequence", "fallback", "oracle"}
 ANGLES = 16
 TOL = 1e-4
 

@@ -118,7 +118,8 @@ TEST(Protocol, EselIsNullOnlyWhereTheOwnModuleDoesNotExist) {
       for (const MethodRun& run : repeat) {
         SCOPED_TRACE(f.specs[e].name + " " + run.method.Label());
         const bool selects = run.method.method == "action-tuned" || run.method.method == "soft" ||
-                             run.method.method == "sequence" || run.method.method == "oracle";
+                             run.method.method == "sequence" || run.method.method == "fallback" ||
+                             run.method.method == "oracle";
         EXPECT_EQ(run.selects, selects);
         for (const auto& g : run.groups) {
           const bool own = std::any_of(f.specs[e].module_views.begin(), f.specs[e].module_views.end(),
