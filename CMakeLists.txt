@@ -207,16 +207,21 @@ foreach(isa avx2 avxvnni avx512bw avx512vnni)
                               SKIP_PRECOMPILE_HEADERS ON)
 endforeach()
 # The check that the CPU has the baseline, built below it and linked into every
-# executable (an object, so that its constructor is never left out).
-add_library(gt_cpu_check OBJECT src/cpu_baseline_check.cpp)
-target_include_directories(gt_cpu_check PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(gt_cpu_check PRIVATE grasptune_warnings)
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  target_compile_options(gt_cpu_check PRIVATE -march=x86-64 -mtune=generic)
-endif()
-if(GRASPTUNE_NATIVE)
-  target_compile_definitions(gt_cpu_check PRIVATE GRASPTUNE_NATIVE_BUILD)
-endif()
+# executable (gt_cpu_check: it exits before main) and every library
+# (gt_cpu_check_library: it records, and the entry points report), as an
+# object, so that its constructor is never left out.
+foreach(check gt_cpu_check gt_cpu_check_library)
+  add_library(${check} OBJECT src/cpu_baseline_check.cpp)
+  target_include_directories(${check} PUBLIC ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(${check} PRIVATE grasptune_warnings)
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+    target_compile_options(${check} PRIVATE -march=x86-64 -mtune=generic)
+  endif()
+  if(GRASPTUNE_NATIVE)
+    target_compile_definitions(${check} PRIVATE GRASPTUNE_NATIVE_BUILD)
+  endif()
+endforeach()
+target_compile_definitions(gt_cpu_check PRIVATE GRASPTUNE_CPU_CHECK_EXITS)
 
 configure_file(src/util/version.h.in ${CMAKE_BINARY_DIR}/generated/util/version.h @ONLY)
 # The source tree's path for the tests that read its files (a header, not a
@@ -299,9 +304,26 @@ grasptune_module(nn DEPS gt_util)
 grasptune_module(bank DEPS gt_features gt_nn)
 grasptune_module(experiments DEPS gt_bank gt_dataset)
 grasptune_module(cli GLUE DEPS gt_experiments CLI11::CLI11)
+if(GRASPTUNE_TESTS)
+  # The helper program of tests/util/isolated_call_test.cpp; the tests that
+  # read data set files need the real one.
+  add_executable(test_isolated_helper tests/util/isolated_helper_program.cpp)
+  target_link_libraries(test_isolated_helper PRIVATE gt_util grasptune_warnings)
+  add_dependencies(test_util test_isolated_helper)
+  foreach(t test_dataset test_experiments test_cli)
+    add_dependencies(${t} grasptune-isolated-read)
+  endforeach()
+endif()
 
 add_executable(grasptune src/main.cpp)
 target_link_libraries(grasptune PRIVATE gt_cli gt_cpu_check grasptune_warnings)
+# The helper program that reads a data set file first, in a process of its
+# own (util/isolated_call.h): found beside whatever reads a data set (the CLI,
+# the libraries, the tests; the Python module one folder down), or in
+# libexec/grasptune/ once installed.
+add_executable(grasptune-isolated-read src/isolated_read_main.cpp)
+target_link_libraries(grasptune-isolated-read PRIVATE gt_dataset gt_cpu_check grasptune_warnings)
+add_dependencies(grasptune grasptune-isolated-read)
 
 # The installable libraries behind include/grasptune/, made of the stages'
 # static archives (every object is position independent) and the API:
@@ -316,7 +338,7 @@ function(grasptune_whole_archives target)
   target_link_libraries(${target} PRIVATE ${items} -Wl,--no-whole-archive)
   add_dependencies(${target} ${ARGN})
 endfunction()
-add_library(grasptune_inference SHARED src/api/model_api.cpp $<TARGET_OBJECTS:gt_cpu_check>)
+add_library(grasptune_inference SHARED src/api/model_api.cpp $<TARGET_OBJECTS:gt_cpu_check_library>)
 grasptune_whole_archives(grasptune_inference gt_util gt_nn gt_features gt_bank)
 # Only angles.o (the joint names) is taken from the hand's archive; so that it
 # stays an object of its own, it is never batched into a unity source.
@@ -342,6 +364,13 @@ if(GRASPTUNE_PCH)
 endif()
 set_target_properties(grasptune_inference PROPERTIES EXPORT_NAME inference)
 set_target_properties(grasptune_library PROPERTIES OUTPUT_NAME grasptune EXPORT_NAME grasptune)
+add_dependencies(grasptune_library grasptune-isolated-read)
+if(GRASPTUNE_TESTS)
+  # A program of the library's alone, for the CPU check's test in test_bank.
+  add_executable(test_cpu_check_library tests/bank/cpu_check_library_program.cpp)
+  target_link_libraries(test_cpu_check_library PRIVATE grasptune_inference)
+  add_dependencies(test_bank test_cpu_check_library)
+endif()
 
 # cmake --install build --prefix P: headers, both libraries and their CMake
 # package (find_package(grasptune CONFIG)), the CLI, the Python module, the
@@ -353,6 +382,7 @@ install(TARGETS grasptune_inference grasptune_library EXPORT grasptuneTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/grasptune DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS grasptune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS grasptune-isolated-read RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/grasptune)
 set(gt_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/grasptune)
 install(EXPORT grasptuneTargets NAMESPACE grasptune:: DESTINATION ${gt_cmake_dir})
 configure_package_config_file(cmake/grasptuneConfig.cmake.in ${CMAKE_BINARY_DIR}/grasptuneConfig.cmake

@@ -1,6 +1,6 @@
 // See cpu_baseline_check.h. Built with -march=x86-64 (CMakeLists.txt) and
-// linked as an object into every executable, so its constructor is always
-// there. Only C library calls: an inline C++ function used here could be the
+// linked as an object into every executable and library, so its constructor
+// is always there. Only C library calls: an inline C++ function used here could be the
 // copy the linker keeps from a file built for x86-64-v3.
 #include "cpu_baseline_check.h"
 
@@ -107,6 +107,10 @@ bool BaselineCheckAtStartup() { return false; }
 
 namespace {
 
+// The message, written by the constructor below (zero-initialised: no
+// constructor of its own that could run after the check).
+char g_failure[512];
+
 // Priority 101, the first one open to programs: before the C++ objects of
 // every file (their constructors have the default priority) and so before
 // main. GRASPTUNE_NATIVE builds are made for the machine they run on and
@@ -118,13 +122,18 @@ namespace {
   const char* pretend = getenv("GRASPTUNE_TEST_CPU_LACKS");
   if (pretend != nullptr && strcmp(pretend, "1") == 0) missing |= 3u;
   if (missing == 0) return;
-  char msg[512];
-  FormatBaselineMessage(missing, msg, sizeof msg);
-  fputs(msg, stderr);
+  size_t len = FormatBaselineMessage(missing, g_failure, sizeof g_failure);
+#if defined(GRASPTUNE_CPU_CHECK_EXITS)
+  fputs(g_failure, stderr);
   fflush(stderr);
   _Exit(1);
+#endif
+  if (len > 0 && g_failure[len - 1] == '\n') g_failure[len - 1] = '\0';
 }
 #endif
 
 }  // namespace
+
+const char* CpuBaselineFailure() { return g_failure[0] != '\0' ? g_failure : nullptr; }
+
 }  // namespace grasptune

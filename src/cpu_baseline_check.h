@@ -22,5 +22,15 @@ size_t FormatBaselineMessage(unsigned missing, char* buf, size_t size);
 // Whether the check runs at start-up in this build (not in GRASPTUNE_NATIVE
 // builds, made for the machine they run on, nor off x86-64).
 bool BaselineCheckAtStartup();
+// What the start-up check found: nullptr when the CPU has the baseline (or
+// the check does not run), else the message (without a final newline). The
+// check runs as the first constructor of the binary it is linked into. In an
+// executable (gt_cpu_check, built with GRASPTUNE_CPU_CHECK_EXITS) it prints
+// the message and exits with status 1 before main; in a library (the shared
+// libraries, the Python module) it only records it: a library never ends its
+// host. Their entry points then refuse to run: the public API throws
+// grasptune::api::Error, the Python module's import raises ImportError,
+// each with this message.
+const char* CpuBaselineFailure();
 
 }  // namespace grasptune

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "bank/module_bank.h"
+#include "cpu_baseline_check.h"
 #include "grasptune/model.h"
 #include "util/error.h"
 
@@ -19,9 +20,12 @@ struct Model::Impl {
 // grasptune::Error naming `source` when it disagrees with the extractor.
 Model WrapBank(ModuleBank bank, const std::string& source);
 
-// Runs `f`, turning grasptune's internal Error into the public one.
+// Runs `f`, turning grasptune's internal Error into the public one; on a CPU
+// below the baseline runs nothing and throws the check's message
+// (cpu_baseline_check.h).
 template <typename F>
 auto Translate(F&& f) -> decltype(f()) {
+  if (const char* cpu = CpuBaselineFailure()) throw Error(cpu);
   try {
     return f();
   } catch (const grasptune::Error& e) {

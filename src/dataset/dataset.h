@@ -58,7 +58,15 @@ struct Dataset {
 
 // Atomic: written to a temporary name, renamed when complete.
 void WriteDataset(const std::filesystem::path& path, const Dataset& data);
-// Throws Error naming the file and the missing or malformed dataset.
+// Throws Error naming the file and the missing or malformed dataset. The
+// file is first read by the helper program grasptune-isolated-read
+// (util/isolated_call.h), so that a file that crashes libhdf5 is an error
+// here; if the helper cannot be found or started, that is an error too
+// (GRASPTUNE_NO_ISOLATION=1 reads in this process only).
 Dataset ReadDataset(const std::filesystem::path& path);
+// The read itself, in this process: what the helper program runs.
+Dataset ReadDatasetInThisProcess(const std::filesystem::path& path);
+// The helper program's name.
+inline constexpr const char* kIsolatedReadProgram = "grasptune-isolated-read";
 
 }  // namespace grasptune

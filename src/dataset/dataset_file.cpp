@@ -95,8 +95,7 @@ void WriteDataset(const fs::path& path, const Dataset& data) {
   out.Commit();
 }
 
-namespace {
-Dataset ReadDatasetInProcess(const fs::path& path) {
+Dataset ReadDatasetInThisProcess(const fs::path& path) {
   const std::string name = path.string();
   std::error_code ec;
   if (!fs::exists(path, ec)) Fail("data set file '{}' does not exist", name);
@@ -205,18 +204,28 @@ Dataset ReadDatasetInProcess(const fs::path& path) {
   d.Validate(name);
   return d;
 }
-}  // namespace
 
 Dataset ReadDataset(const fs::path& path) {
   // libhdf5 1.10 can crash on a damaged file (fuzzing found overruns in its
-  // object header, heap and raw data code); the read is tried in a child
+  // object header, heap and raw data code); the read is tried in a helper
   // process first, so such a file is an error here, not a crash.
   const std::string name = path.string();
   std::error_code ec;
   if (!fs::exists(path, ec)) Fail("data set file '{}' does not exist", name);
-  RunIsolated([&] { (void)ReadDatasetInProcess(path); }, "data set file '" + name + "'",
-              "the HDF5 library crashed reading it, the file is damaged");
-  return ReadDatasetInProcess(path);
+  if (!IsolationSwitchedOff()) {
+    IsolatedRun run;
+    run.what = "data set file '" + name + "'";
+    run.program = FindHelperProgram(kIsolatedReadProgram);
+    run.args = {"dataset", fs::absolute(path, ec).string()};
+    run.crash_message = "the HDF5 library crashed reading it, the file is damaged";
+    // A minute plus a second for every 4 MB of file: the helper inflates
+    // every image (a file is about a tenth of its pixels), far faster than
+    // that even on a busy core; only a hung or looping read takes so long.
+    const double bytes = double(fs::file_size(path, ec));
+    run.timeout_s = std::ceil(60.0 + (ec ? 0.0 : bytes / 4e6));
+    RunIsolated(run);
+  }
+  return ReadDatasetInThisProcess(path);
 }
 
 }  // namespace grasptune

@@ -43,6 +43,45 @@ TEST(CpuBaseline, ShortBufferIsTruncatedAndTerminated) {
   EXPECT_EQ(std::string(buf), "grasptune was b");
 }
 
+// Runs `command` in a shell; its output (both streams) and exit status.
+std::string RunShell(const std::string& command, int* status) {
+  FILE* p = popen(command.c_str(), "r");
+  if (p == nullptr) return "popen failed";
+  std::string out;
+  char buf[256];
+  while (fgets(buf, sizeof buf, p)) out += buf;
+  *status = pclose(p);
+  return out;
+}
+
+std::string BesideThisTest(const std::string& name) {
+  char self[4096];
+  const ssize_t len = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (len <= 0) return name;
+  self[len] = '\0';
+  std::string dir = self;
+  return dir.substr(0, dir.rfind('/') + 1) + name;
+}
+
+// A library reports and leaves its host running: a program that uses only
+// libgrasptune_inference.so gets grasptune::api::Error with the message.
+TEST(CpuBaseline, ALibraryThrowsTheMessageAndItsHostGoesOn) {
+  if (!BaselineCheckAtStartup()) GTEST_SKIP() << "no baseline check in this build";
+  const std::string program = "'" + BesideThisTest("test_cpu_check_library") + "'";
+  int status = 0;
+  const std::string out = RunShell("GRASPTUNE_TEST_CPU_LACKS=1 " + program + " 2>&1", &status);
+  ASSERT_TRUE(WIFEXITED(status)) << out;
+  EXPECT_EQ(WEXITSTATUS(status), 0) << out;
+  EXPECT_EQ(out.rfind("api::Error: grasptune was built for x86-64-v3 (AVX2, FMA); this CPU lacks AVX2, FMA.", 0), 0u)
+      << out;
+  EXPECT_NE(out.find("GRASPTUNE_NATIVE=ON"), std::string::npos) << out;
+  EXPECT_NE(out.find("the host goes on"), std::string::npos) << out;
+  // And without the pretence the call runs: the missing file is the error.
+  const std::string normal = RunShell(program + " 2>&1", &status);
+  EXPECT_NE(normal.find("/nonexistent/model.gtm"), std::string::npos) << normal;
+  EXPECT_EQ(normal.find("x86-64-v3"), std::string::npos) << normal;
+}
+
 // The whole path: this very binary, told to pretend AVX2 and FMA are missing,
 // stops before main with the message and status 1.
 TEST(CpuBaseline, BinaryStopsBeforeMainWithTheMessage) {
