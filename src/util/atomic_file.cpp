@@ -1,8 +1,11 @@
 #include "util/atomic_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -14,13 +17,37 @@
 namespace grasptune {
 namespace fs = std::filesystem;
 
+namespace {
+
+// The umask, read without changing it (umask(2) sets it, for every thread).
+mode_t CurrentUmask() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("Umask:", 0) == 0) return mode_t(std::strtoul(line.c_str() + 6, nullptr, 8));
+  return 022;
+}
+
+}  // namespace
+
 AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
-  temp_ = target_;
-  temp_ += fmt::format(".tmp-{}", static_cast<long>(::getpid()));
+  std::string name = target_.string() + ".tmp-XXXXXX";
+  fd_ = ::mkostemp(name.data(), O_CLOEXEC);
+  if (fd_ < 0)
+    Fail("cannot write {}: cannot create a temporary file beside it: {}", target_.string(), std::strerror(errno));
+  temp_ = name;
+  // mkstemp makes the file 0600; an output gets what open(2) would give it.
+  if (::fchmod(fd_, 0666 & ~CurrentUmask()) != 0) {
+    const int err = errno;
+    ::close(fd_);
+    ::unlink(name.c_str());
+    Fail("cannot write {}: cannot set the permissions of {}: {}", target_.string(), name, std::strerror(err));
+  }
   interrupt_slot_ = RegisterTemporary(temp_);
 }
 
 AtomicFile::~AtomicFile() {
+  if (fd_ >= 0) ::close(fd_);
   if (!committed_) {
     std::error_code ec;
     fs::remove(temp_, ec);
@@ -29,12 +56,27 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::Commit() {
+  // fsync through our own descriptor: it flushes the file, whichever
+  // descriptor (a stream, libhdf5) wrote it.
+  if (::fsync(fd_) != 0) Fail("cannot write {}: {} (fsync failed)", target_.string(), std::strerror(errno));
+  ::close(fd_);
+  fd_ = -1;
   std::error_code ec;
   fs::rename(temp_, target_, ec);
   if (ec) Fail("cannot write {}: {}", target_.string(), ec.message());
   committed_ = true;
   UnregisterTemporary(interrupt_slot_);
   interrupt_slot_ = -1;
+  // The rename itself is durable once the folder is.
+  fs::path dir = target_.parent_path();
+  if (dir.empty()) dir = ".";
+  const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir_fd < 0)
+    Fail("cannot write {}: cannot open its folder to sync it: {}", target_.string(), std::strerror(errno));
+  const int synced = ::fsync(dir_fd);
+  const int err = errno;
+  ::close(dir_fd);
+  if (synced != 0) Fail("cannot write {}: {} (fsync of its folder failed)", target_.string(), std::strerror(err));
 }
 
 void CheckWritable(const fs::path& path, const std::string& what) {
