@@ -23,6 +23,7 @@
 #include "dataset/generator.h"
 #include "experiments/baseline.h"
 #include "grasp/grasp_table_json.h"
+#include "hand/hand_model.h"
 #include "experiments/paper_results.h"
 #include "experiments/presets.h"
 #include "experiments/protocol.h"
@@ -33,6 +34,7 @@
 #include "util/error.h"
 #include "util/json_text.h"
 #include "util/progress.h"
+#include "util/sha256.h"
 #include "util/version.h"
 
 namespace grasptune {
@@ -71,9 +73,15 @@ ReproduceDataset LoadDataset(const std::string& name, const GenerateOptions& g, 
   d.name = name;
   d.options = ParseJson(json);
   d.options_json = json;
+  // The options name the hand by its path, or as "default" (whatever file
+  // that resolves to): the mesh's content keys the data set and its runs.
+  const std::filesystem::path hand = g.hand_path.empty() ? HandModel::DefaultPath() : std::filesystem::path(g.hand_path);
+  d.hand_sha256 = Sha256OfFile(hand, "hand model");
+  d.cache_key = json + "\nhand sha256 " + d.hand_sha256;
   d.views = g.azimuths_deg;
   d.classes = g.classes;
-  const auto path = std::filesystem::path(a.cache) / fmt::format("{}-{:016x}.h5", name, Fnv1a64(json.data(), json.size()));
+  const auto path = std::filesystem::path(a.cache) /
+                    fmt::format("{}-{:016x}.h5", name, Fnv1a64(d.cache_key.data(), d.cache_key.size()));
   d.file = path.string();
   if (std::filesystem::exists(path)) {
     try {
@@ -183,7 +191,7 @@ void RunReproduce(const ReproduceArgs& a) {
   long reused = 0, computed = 0;
   std::vector<ReproduceEntry> entries;
   for (const auto& d : datasets) {
-    const std::string& dataset_key = d.options_json;
+    const std::string& dataset_key = d.cache_key;
     for (const auto& spec : d.experiments) {
       std::vector<size_t> first(options.methods.size());
       for (size_t m = 0; m < options.methods.size(); ++m) {

@@ -19,7 +19,9 @@ namespace grasptune {
 struct ReproduceDataset {
   std::string name, file, note;
   nlohmann::json options;  // the generator options
-  std::string options_json;  // the same as text (GenerateOptions::ToJson): the key of its runs in the cache
+  std::string options_json;  // the same as text (GenerateOptions::ToJson)
+  std::string hand_sha256;   // of the hand mesh file it was generated with
+  std::string cache_key;     // options_json and hand_sha256: the key of the file and its runs in the cache
   std::vector<double> views;
   std::vector<std::string> classes;
   std::vector<ExperimentSpec> experiments;  // the experiments run on it

@@ -10,6 +10,7 @@
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/json_text.h"
+#include "util/loaded_objects.h"
 #include "util/version.h"
 
 namespace grasptune {
@@ -64,14 +65,29 @@ std::string RunCacheFileName(const RunKey& k, const ProtocolOptions& o) {
                      RunKeyHash(k, o));
 }
 
-const std::string& CodeIdentity() {
-  static const std::string id = [] {
-    std::ifstream in("/proc/self/exe", std::ios::binary);
-    if (!in.is_open()) return std::string(kVersion);
+std::vector<std::filesystem::path> GrasptuneObjects() {
+  std::vector<std::filesystem::path> out;
+  for (const auto& p : LoadedObjects())
+    if (out.empty() || p.filename().string().find("grasptune") != std::string::npos) out.push_back(p);
+  return out;
+}
+
+std::string CodeIdentityOf(const std::vector<std::filesystem::path>& objects) {
+  std::string id = kVersion;
+  for (const auto& p : objects) {
+    std::ifstream in(p, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (bytes.empty()) return std::string(kVersion);
-    return fmt::format("{} {:016x}", kVersion, Fnv1a64(bytes.data(), bytes.size()));
-  }();
+    if (bytes.empty()) {
+      id += fmt::format(" {}:unreadable", p.filename().string());
+      continue;
+    }
+    id += fmt::format(" {}:{:016x}", p.filename().string(), Fnv1a64(bytes.data(), bytes.size()));
+  }
+  return id;
+}
+
+const std::string& CodeIdentity() {
+  static const std::string id = CodeIdentityOf(GrasptuneObjects());
   return id;
 }
 

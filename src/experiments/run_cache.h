@@ -5,12 +5,13 @@
 // hash of everything that determines its outputs: the data set's generator
 // options, the experiment, the method and preset, the repeat, the protocol
 // options that reach training (seed, split, quick, features, components) and
-// the code that computes it (grasptune's version and a hash of the running
-// executable). The thread count is not part of it: it does not change results.
+// the code that computes it (grasptune's version and hashes of the running
+// executable and of every grasptune library it loaded). The thread count is not part of it: it does not change results.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "experiments/experiment.h"
 #include "experiments/protocol.h"
@@ -32,8 +33,14 @@ uint64_t RunKeyHash(const RunKey& key, const ProtocolOptions& options);
 // "<data set>-<experiment>-<method>-<preset>-r<repeat>-<hash>.run"
 std::string RunCacheFileName(const RunKey& key, const ProtocolOptions& options);
 
-// grasptune's version and an FNV-1a hash of /proc/self/exe (the version alone
-// where the executable cannot be read).
+// The code that computes a run: the executable and every grasptune library
+// this process loaded (libgrasptune*.so, the Python module), from
+// util/loaded_objects.h; the executable first.
+std::vector<std::filesystem::path> GrasptuneObjects();
+// grasptune's version and, for each object, "<file name>:<FNV-1a hash of
+// its bytes>" (":unreadable" where it cannot be read).
+std::string CodeIdentityOf(const std::vector<std::filesystem::path>& objects);
+// CodeIdentityOf(GrasptuneObjects()), computed once per process.
 const std::string& CodeIdentity();
 
 // Every field of a MethodRun, exactly (doubles as their bytes): a run read

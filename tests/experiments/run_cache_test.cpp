@@ -12,6 +12,7 @@
 
 #include "dataset/generator.h"
 #include "util/atomic_file.h"
+#include "util/loaded_objects.h"
 #include "util/error.h"
 #include "util/json_text.h"
 
@@ -172,6 +173,38 @@ TEST(RunCache, TheKeyChangesWithWhatDeterminesTheRunOnly) {
   EXPECT_FALSE(differs(k, p));
   EXPECT_NE(RunCacheFileName(k, o).find("paper-DA-TEST-action-tuned-best-r1-"), std::string::npos);
   EXPECT_FALSE(CodeIdentity().empty());
+}
+
+// The code identity hashes each object's bytes: a rebuilt library (another
+// file content under the same name) is other code, so its runs are computed
+// afresh.
+TEST(RunCache, CodeIdentityChangesWithAnyLibrarysBytes) {
+  const auto dir = std::filesystem::temp_directory_path() / fmt::format("gt_code_identity_{}", long(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto exe = dir / "grasptune", lib = dir / "libgrasptune.so.0.1";
+  std::ofstream(exe, std::ios::binary) << "program";
+  std::ofstream(lib, std::ios::binary) << "library, first build";
+  const std::string first = CodeIdentityOf({exe, lib});
+  EXPECT_EQ(CodeIdentityOf({exe, lib}), first);
+  EXPECT_NE(first.find(" grasptune:"), std::string::npos) << first;
+  EXPECT_NE(first.find(" libgrasptune.so.0.1:"), std::string::npos) << first;
+  std::ofstream(lib, std::ios::binary) << "library, rebuilt";
+  EXPECT_NE(CodeIdentityOf({exe, lib}), first);
+  EXPECT_NE(CodeIdentityOf({exe}), first);
+  std::filesystem::remove_all(dir);
+  EXPECT_NE(CodeIdentityOf({exe, lib}).find("grasptune:unreadable"), std::string::npos);
+}
+
+// This test program's identity covers the program itself (a static build:
+// no grasptune library loaded) and never a system library.
+TEST(RunCache, TheProcesssObjectsAreTheExecutableAndGrasptunesLibraries) {
+  const auto objects = GrasptuneObjects();
+  ASSERT_FALSE(objects.empty());
+  EXPECT_EQ(objects[0], std::filesystem::canonical("/proc/self/exe"));
+  for (const auto& p : objects) EXPECT_EQ(p.filename().string().find("libc."), std::string::npos) << p;
+  bool libc = false;
+  for (const auto& p : LoadedObjects()) libc = libc || p.filename().string().rfind("libc.so", 0) == 0;
+  EXPECT_TRUE(libc) << "LoadedObjects() lists the shared libraries too";
 }
 
 TEST(RunCache, AMethodAloneGivesTheSameRunAsBesideTheOthers) {
