@@ -12,7 +12,7 @@ mkdir -p "$work/out"
 prefix=$work/prefix
 cmake --install "$build" --prefix "$prefix" > "$work/install.log"
 for f in include/grasptune/grasptune.h include/grasptune/model.h lib/cmake/grasptune/grasptuneConfig.cmake bin/grasptune \
-         share/grasptune/hand/right.glb; do
+         libexec/grasptune/grasptune-isolated-read share/grasptune/hand/right.glb; do
   [ -e "$prefix/$f" ] || { echo "not installed: $f"; exit 1; }
 done
 ls "$prefix"/lib/libgrasptune.so* "$prefix"/lib/libgrasptune_inference.so* > /dev/null
@@ -52,6 +52,9 @@ fi
 
 # The installed CLI and Python module read the example's model.
 "$prefix/bin/grasptune" info "$work/out/model.gtm" | grep -q "2 modules"
+# ... and the example's data set, through the installed helper program of the
+# isolated read (libexec/grasptune), found from bin/ and from the module.
+"$prefix/bin/grasptune" stats "$work/out/small.h5" > /dev/null
 if [ "$python" != none ]; then
   # (GT_PYTHON_PRELOAD: a sanitizer build's runtime, which python3 lacks.)
   LD_PRELOAD="${GT_PYTHON_PRELOAD:-}" ASAN_OPTIONS=detect_leaks=0 PYTHONPATH="$prefix/$python_dir" "$python" -c "
@@ -60,6 +63,8 @@ m = gt.load_model('$work/out/model.gtm')
 w, h = m.image_size
 e = m.estimate(np.fromfile('$work/out/images.raw', np.uint8).reshape(-1, h, w))
 print('python:', e.angles.shape, gt.__file__)
+d = gt.load_dataset('$work/out/small.h5')
+assert d.images.shape[0] > 0
 assert gt.__file__.startswith('$prefix')
 "
 fi
