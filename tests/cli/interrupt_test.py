@@ -39,9 +39,19 @@ def temporaries(d):
 
 
 GEN = [EXE, "generate", "--hand", HAND, "--views=-80:40:80", "--actions", "10", "--frames", "40", "-q"]
-# Big enough to be still generating after 0.5 s on an idle machine (12,000
-# frames; about 8,700 frames/s on 2 idle cores); it is stopped then anyway.
-GEN_BIG = [EXE, "generate", "--hand", HAND, "--views=-80:40:80", "--actions", "20", "--frames", "100", "-q"]
+# With its progress report (a line on stderr, not a terminal, at every tenth):
+# the signal comes once the command says it has started generating (12,000
+# frames; about 1.4 s on 2 idle cores), whatever the machine's speed.
+GEN_BIG = [EXE, "generate", "--hand", HAND, "--views=-80:40:80", "--actions", "20", "--frames", "100"]
+
+
+def first_progress(p, label):
+    """Reads p's stderr up to its first progress line of `label` ("generate
+    [...] 0.1% 12/12000 ..."); that line, or "" when p ends first."""
+    for line in p.stderr:
+        if line.startswith(label + " ") and "[" in line:
+            return line.strip()
+    return ""
 
 
 def generate_interrupted_while(what, sig, wait, command=GEN):
@@ -60,8 +70,9 @@ def generate_interrupted_while(what, sig, wait, command=GEN):
 
 
 def while_generating(p, d):
-    time.sleep(0.5)
-    check(p.poll() is None and files_under(d) == [], "generate still generating after 0.5 s (nothing written yet)")
+    line = first_progress(p, "generate")
+    check(line != "" and "100.0%" not in line, f"generate reports its progress ({line!r})")
+    check(p.poll() is None and files_under(d) == [], "generate still generating (nothing written yet)")
 
 
 def while_writing(p, d):
@@ -89,11 +100,14 @@ def train_interrupted(sig):
     model = os.path.join(d, "model.gtm")
     # The full grid on 3 views without early stopping: tens of seconds of
     # training (2 s with early stopping), so the signal comes mid-run.
+    # The signal comes after its first progress line: a grid job finished,
+    # most still to come.
     p = subprocess.Popen([EXE, "train", data, "--views=-40:40:40", "--split", "4/3/3", "--mdn-patience", "0",
-                          "--mlp-patience", "0", "-q", "-o", model],
+                          "--mlp-patience", "0", "-o", model],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    time.sleep(0.5)
-    check(p.poll() is None, "train still training after 0.5 s")
+    line = first_progress(p, "train")
+    check(line != "" and "100.0%" not in line, f"train reports its progress ({line!r})")
+    check(p.poll() is None, "train still training")
     p.send_signal(sig)
     _, stderr = p.communicate(timeout=60)
     name = signal.Signals(sig).name
