@@ -13,8 +13,13 @@
 namespace grasptune {
 namespace {
 
-// Bumped whenever the fields below change; older files are refused by name.
-constexpr int64_t kBankFormat = 3;  // 2: the inverse model's linear skip path; 3: its pose range
+// Bumped whenever the fields below change. Every earlier format still loads
+// (tests/bank/data/ keeps a file of each): 1, the MDN and the forward MLP;
+// 2, with the inverse model's linear skip path; 3, with the module's
+// training pose range. A module without a field is what it was then: no skip
+// path, no clamp to a pose range.
+constexpr int64_t kBankFormat = 3;
+constexpr int64_t kOldestBankFormat = 1;
 constexpr int64_t kMaxModules = 100000;
 
 }  // namespace
@@ -55,8 +60,9 @@ ModuleBank ModuleBank::Load(const std::filesystem::path& path) {
 ModuleBank ModuleBank::LoadFromBytes(const std::string& bytes, const std::string& source) {
   ArchiveReader r(bytes, "system", source);
   const int64_t format = r.I64("bank_format");
-  if (format != kBankFormat)
-    Fail("model file '{}' has system format {}, this grasptune reads format {}", source, format, kBankFormat);
+  if (format < kOldestBankFormat || format > kBankFormat)
+    Fail("model file '{}' has system format {}, this grasptune reads formats {} to {}{}", source, format,
+         kOldestBankFormat, kBankFormat, format > kBankFormat ? " (written by a newer grasptune?)" : "");
   r.Str("grasptune_version");  // informative only; the format number decides compatibility
   nlohmann::json info;
   try {
@@ -74,9 +80,11 @@ ModuleBank ModuleBank::LoadFromBytes(const std::string& bytes, const std::string
     m.key.grasp_class = c.Str("class");
     m.key.azimuth_deg = c.F64("azimuth_deg");
     m.key.elevation_deg = c.F64("elevation_deg");
-    m.skip.Load(c, "skip");
-    m.pose_min = c.MatrixD("pose_min");
-    m.pose_max = c.MatrixD("pose_max");
+    if (format >= 2) m.skip.Load(c, "skip");
+    if (format >= 3) {
+      m.pose_min = c.MatrixD("pose_min");
+      m.pose_max = c.MatrixD("pose_max");
+    }
     if (m.pose_min.size() != m.pose_max.size() || (m.pose_min.size() && (m.pose_min.rows() != 1 || m.pose_min.cols() != kNumAngles)) ||
         !m.pose_min.allFinite() || !m.pose_max.allFinite() || (m.pose_min.array() > m.pose_max.array()).any())
       Fail("model file '{}': module {} has an invalid pose range", source, m.key.Label());

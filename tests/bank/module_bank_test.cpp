@@ -7,7 +7,9 @@
 #include <thread>
 
 #include "features/pca.h"
+#include "../common/test_support.h"
 #include "synthetic_bank.h"
+#include "util/archive.h"
 #include "util/error.h"
 #include "test_paths.h"
 
@@ -201,7 +203,7 @@ TEST_F(BankTest, ConcurrentEstimatesFromOneModelGiveTheSameBytes) {
 TEST_F(BankTest, SaveLoadRoundTripGivesIdenticalEstimates) {
   const auto& test = problem_->test;
   const ModuleBank& bank = problem_->bank;
-  const auto path = std::filesystem::temp_directory_path() / "grasptune_bank_test.gtm";
+  const auto path = test_support::TestTempDir() / "bank.gtm";
   bank.Save(path);
   ModuleBank loaded = ModuleBank::Load(path);
   std::filesystem::remove(path);
@@ -371,6 +373,44 @@ TEST(FuzzSeeds, ModelSeedsLoad) {
     EXPECT_NO_THROW(ModuleBank::Load(entry.path())) << entry.path();
   }
   EXPECT_GE(seeds, 1);
+}
+
+// Model files of every earlier format still load (tests/bank/data/, made by
+// make_old_formats.cpp there from the format 3 seed): the same modules, with
+// what that format held: format 1 no skip path, formats 1 and 2 no pose
+// range; and they estimate.
+TEST(OldModelFiles, EveryEarlierFormatLoads) {
+  const std::filesystem::path src(GRASPTUNE_SOURCE_DIR);
+  const ModuleBank now = ModuleBank::Load(src / "fuzz/corpus/archive/tiny.gtm");
+  std::mt19937 rng(4);
+  std::vector<uint8_t> images(size_t(3 * now.pixels()));
+  for (auto& p : images) p = uint8_t(rng() & 0xff);
+  for (int format : {1, 2}) {
+    SCOPED_TRACE(format);
+    const ModuleBank old = ModuleBank::Load(src / fmt::format("tests/bank/data/bank_format{}.gtm", format));
+    ASSERT_EQ(old.num_modules(), now.num_modules());
+    for (int m = 0; m < now.num_modules(); ++m) {
+      EXPECT_EQ(old.modules()[m].key.Label(), now.modules()[m].key.Label());
+      EXPECT_EQ(old.modules()[m].skip.empty(), format == 1 || now.modules()[m].skip.empty());
+      EXPECT_EQ(old.modules()[m].pose_min.size(), 0);
+    }
+    const Estimates e = old.Estimate(images.data(), 3);
+    ASSERT_EQ(e.angles.rows(), 3);
+    EXPECT_TRUE(e.angles.allFinite());
+  }
+  bool some_skip = false;
+  for (const auto& m : now.modules()) some_skip = some_skip || !m.skip.empty();
+  EXPECT_TRUE(some_skip) << "the seed has no skip path: format 1's file tests nothing more than format 2's";
+}
+
+TEST(OldModelFiles, AFormatFromTheFutureIsRefusedByName) {
+  ArchiveWriter future("system");
+  future.I64("bank_format", 4);
+  const std::string e = test_support::ErrorOf([&] { ModuleBank::LoadFromBytes(future.Bytes(), "new.gtm"); });
+  EXPECT_NE(e.find("model file 'new.gtm' has system format 4, this grasptune reads formats 1 to 3 (written by a "
+                   "newer grasptune?)"),
+            std::string::npos)
+      << e;
 }
 }  // namespace
 }  // namespace grasptune
