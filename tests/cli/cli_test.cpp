@@ -13,6 +13,7 @@
 #include "util/image.h"
 #include "util/json_text.h"
 #include "hand/angles.h"
+#include "../common/test_support.h"
 
 namespace grasptune {
 namespace {
@@ -26,9 +27,7 @@ int RunArgs(std::vector<std::string> args) {
 }
 
 fs::path Dir() {
-  fs::path d = fs::temp_directory_path() / ("gt_cli_test_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
+  return test_support::TestTempDir();
 }
 
 const std::vector<std::string> kSmall = {"--classes", "PG,WH", "--views=-40,40", "--actions", "2",

@@ -11,15 +11,14 @@
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "test_paths.h"
+#include "../common/test_support.h"
 
 namespace grasptune {
 namespace {
 namespace fs = std::filesystem;
 
 fs::path TempDir() {
-  fs::path dir = fs::temp_directory_path() / ("gt_dataset_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
+  return test_support::TestTempDir();
 }
 
 // A small data set with every field filled with distinct, seeded values.
@@ -99,14 +98,7 @@ int RunPython(const std::string& code) {
   return std::system(cmd.c_str());
 }
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_support::ErrorOf;
 
 TEST(DatasetFile, RoundTripKeepsEveryField) {
   // 150 frames: two full 64-image chunks plus a partial edge chunk.
@@ -160,7 +152,7 @@ TEST(DatasetFile, BadObjectsAreErrors) {
 }
 
 TEST(DatasetFile, PartialObjectDatasetsAreNamed) {
-  if (!HavePythonH5py()) GTEST_SKIP() << "/usr/bin/python3 with h5py not available";
+  GT_REQUIRE(HavePythonH5py(), "/usr/bin/python3 with h5py not available");
   Dataset d = MakeDataset(10, 3, 4, 14);
   AddObjects(d);
   fs::path path = TempDir() / "partial_objects.h5";
@@ -173,7 +165,7 @@ TEST(DatasetFile, PartialObjectDatasetsAreNamed) {
 }
 
 TEST(DatasetFile, H5pyReadsTheObjects) {
-  if (!HavePythonH5py()) GTEST_SKIP() << "/usr/bin/python3 with h5py not available";
+  GT_REQUIRE(HavePythonH5py(), "/usr/bin/python3 with h5py not available");
   Dataset d = MakeDataset(10, 3, 4, 15);
   AddObjects(d);
   fs::path path = TempDir() / "py_objects.h5";
@@ -212,7 +204,7 @@ TEST(DatasetFile, AnglesAccessorMatchesJoints) {
 }
 
 TEST(DatasetFile, H5pyReadsTheLayout) {
-  if (!HavePythonH5py()) GTEST_SKIP() << "/usr/bin/python3 with h5py not available";
+  GT_REQUIRE(HavePythonH5py(), "/usr/bin/python3 with h5py not available");
   Dataset d = MakeDataset(20, 6, 8, 7);
   fs::path path = TempDir() / "py.h5";
   WriteDataset(path, d);
@@ -247,7 +239,7 @@ TEST(DatasetFile, H5pyReadsTheLayout) {
 // Files written by other tools: contiguous images, gzip with a partial edge
 // chunk, and gzip+shuffle (HDF5's own pipeline).
 TEST(DatasetFile, ReadsFilesFromH5py) {
-  if (!HavePythonH5py()) GTEST_SKIP() << "/usr/bin/python3 with h5py not available";
+  GT_REQUIRE(HavePythonH5py(), "/usr/bin/python3 with h5py not available");
   const std::vector<std::string> layouts = {"", "chunks=(3, 5, 4), compression='gzip'",
                                             "chunks=(2, 5, 4), compression='gzip', shuffle=True"};
   for (const auto& layout : layouts) {
@@ -282,7 +274,7 @@ TEST(DatasetFile, ReadsFilesFromH5py) {
 // reader's own placement and decoding (not H5Dread); compact storage is
 // refused by name.
 TEST(DatasetFile, ReadsLabelLayoutsFromH5py) {
-  if (!HavePythonH5py()) GTEST_SKIP() << "/usr/bin/python3 with h5py not available";
+  GT_REQUIRE(HavePythonH5py(), "/usr/bin/python3 with h5py not available");
   const std::string common =
       "n = 7; f.create_dataset('images', data=np.zeros((n, 5, 4), np.uint8)); "
       "f['view_azimuth_deg'] = np.zeros(n, np.float32); f['view_elevation_deg'] = np.zeros(n, np.float32); "
@@ -357,7 +349,7 @@ TEST(DatasetFile, TruncatedFileIsRejected) {
 }
 
 TEST(DatasetFile, MissingDatasetIsNamed) {
-  if (!HavePythonH5py()) GTEST_SKIP() << "/usr/bin/python3 with h5py not available";
+  GT_REQUIRE(HavePythonH5py(), "/usr/bin/python3 with h5py not available");
   fs::path path = TempDir() / "partial.h5";
   ASSERT_EQ(RunPython("f = h5py.File('" + path.string() + "', 'w'); "
                          "f['images'] = np.zeros((2, 3, 4), np.uint8)"),
@@ -370,7 +362,7 @@ TEST(DatasetFile, MissingDatasetIsNamed) {
 }
 
 TEST(DatasetFile, WrongShapeIsNamed) {
-  if (!HavePythonH5py()) GTEST_SKIP() << "/usr/bin/python3 with h5py not available";
+  GT_REQUIRE(HavePythonH5py(), "/usr/bin/python3 with h5py not available");
   fs::path path = TempDir() / "shape.h5";
   ASSERT_EQ(RunPython("f = h5py.File('" + path.string() + "', 'w'); "
                          "f['images'] = np.zeros((2, 3, 4), np.uint8); "
@@ -382,7 +374,7 @@ TEST(DatasetFile, WrongShapeIsNamed) {
 }
 
 TEST(DatasetFile, NanJointsAreRejectedOnRead) {
-  if (!HavePythonH5py()) GTEST_SKIP() << "/usr/bin/python3 with h5py not available";
+  GT_REQUIRE(HavePythonH5py(), "/usr/bin/python3 with h5py not available");
   Dataset d = MakeDataset(4, 2, 2, 9);
   fs::path path = TempDir() / "nan.h5";
   WriteDataset(path, d);

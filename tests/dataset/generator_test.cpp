@@ -7,22 +7,15 @@
 #include "dataset/dataset_presets.h"
 #include "grasp/grasp_class.h"
 #include "util/error.h"
+#include "../common/small_dataset.h"
 
 namespace grasptune {
 namespace {
 
 // Small and fast: 2 classes x 2 actions x 2 views x 6 frames of 24x33 images.
 GenerateOptions Small(int threads) {
-  GenerateOptions o;
-  o.classes = {"PG", "WH"};
-  o.azimuths_deg = {-40, 40};
+  GenerateOptions o = test_support::SmallDatasetOptions({-40, 40}, 2, 6, 5);
   o.elevations_deg = {0};
-  o.actions = 2;
-  o.action.frames = 6;
-  o.render.width = 24;
-  o.render.height = 33;
-  o.render.supersample = 1;
-  o.seed = 5;
   o.threads = threads;
   return o;
 }

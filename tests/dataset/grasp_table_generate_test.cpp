@@ -11,6 +11,7 @@
 #include "util/error.h"
 #include "util/json_text.h"
 #include "test_paths.h"
+#include "../common/small_dataset.h"
 
 namespace grasptune {
 namespace {
@@ -21,15 +22,7 @@ std::shared_ptr<const GraspTable> Tripod() {
 }
 
 GenerateOptions Small(std::vector<std::string> classes, int threads = 1) {
-  GenerateOptions o;
-  o.classes = std::move(classes);
-  o.azimuths_deg = {0, 40};
-  o.actions = 2;
-  o.action.frames = 5;
-  o.render.width = 24;
-  o.render.height = 33;
-  o.render.supersample = 1;
-  o.seed = 7;
+  GenerateOptions o = test_support::SmallDatasetOptions({0, 40}, 2, 5, 7, std::move(classes));
   o.threads = threads;
   return o;
 }

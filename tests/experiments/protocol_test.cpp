@@ -14,20 +14,13 @@
 #include "experiments/presets.h"
 #include "util/error.h"
 #include "util/json_text.h"
+#include "../common/small_dataset.h"
 
 namespace grasptune {
 namespace {
 
 GenerateOptions SmallSet() {
-  GenerateOptions o;
-  o.classes = {"PG", "WH"};
-  o.azimuths_deg = {0, 20};
-  o.actions = 6;
-  o.action.frames = 8;
-  o.render.width = 24;
-  o.render.height = 33;
-  o.render.supersample = 1;
-  o.seed = 3;
+  GenerateOptions o = test_support::SmallDatasetOptions({0, 20}, 6, 8, 3);
   o.threads = 2;
   return o;
 }

@@ -8,6 +8,7 @@
 #include "util/error.h"
 #include "util/atomic_file.h"
 #include "util/json_text.h"
+#include "../common/test_support.h"
 
 namespace grasptune {
 namespace {
@@ -40,7 +41,7 @@ TEST(ResultsFiles, MetricsRecomputedFromCsvAgreeWithJson) {
   const auto preds = RandomPredictions();
   auto has_module = [](const std::string&, double v) { return v != 20.0; };
   const auto rows = ComputeMetrics(preds, has_module);
-  const auto path = std::filesystem::temp_directory_path() / "grasptune_predictions_test.csv";
+  const auto path = test_support::TestTempDir() / "predictions.csv";
   WritePredictionsCsv(path, preds);
   const auto back = ReadPredictionsCsv(path);
   std::filesystem::remove(path);
@@ -69,7 +70,7 @@ TEST(ResultsFiles, TablesShowOursBesideThePaper) {
 }
 
 TEST(ResultsFiles, MalformedCsvIsAnError) {
-  const auto path = std::filesystem::temp_directory_path() / "grasptune_bad_predictions.csv";
+  const auto path = test_support::TestTempDir() / "bad_predictions.csv";
   WriteFileAtomic(path, "hello\n1,2\n");
   EXPECT_THROW(ReadPredictionsCsv(path), Error);
   std::filesystem::remove(path);

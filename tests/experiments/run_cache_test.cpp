@@ -15,6 +15,8 @@
 #include "util/loaded_objects.h"
 #include "util/error.h"
 #include "util/json_text.h"
+#include "../common/test_support.h"
+#include "../common/small_dataset.h"
 
 namespace grasptune {
 namespace {
@@ -26,16 +28,7 @@ struct CacheFixture {
   ProtocolOptions options;
   std::vector<MethodRun> runs;  // every method, repeat 1
   CacheFixture() {
-    GenerateOptions o;
-    o.classes = {"PG", "WH"};
-    o.azimuths_deg = {0, 20};
-    o.actions = 6;
-    o.action.frames = 8;
-    o.render.width = 24;
-    o.render.height = 33;
-    o.render.supersample = 1;
-    o.seed = 5;
-    data = GenerateDataset(o);
+    data = GenerateDataset(test_support::SmallDatasetOptions({0, 20}, 6, 8, 5));
     spec = ExperimentsForViews({0, 20}, {"PG", "WH"}).front();
     options.repeats = 2;
     options.seed = 11;
@@ -109,8 +102,7 @@ TEST(RunCache, DamagedBytesAreAnErrorAndAnUnusableFileIsSkipped) {
   flipped[flipped.size() / 2] ^= 0x5a;
   EXPECT_THROW(DeserializeRun(flipped, "flipped"), Error);
 
-  const fs::path dir = fs::temp_directory_path() / ("gt_run_cache_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = test_support::TestTempDir();
   std::string why;
   EXPECT_FALSE(LoadCachedRun(dir / "none.run", &why).has_value());
   EXPECT_TRUE(why.empty());  // absent is not unusable
@@ -179,8 +171,7 @@ TEST(RunCache, TheKeyChangesWithWhatDeterminesTheRunOnly) {
 // file content under the same name) is other code, so its runs are computed
 // afresh.
 TEST(RunCache, CodeIdentityChangesWithAnyLibrarysBytes) {
-  const auto dir = std::filesystem::temp_directory_path() / fmt::format("gt_code_identity_{}", long(::getpid()));
-  std::filesystem::create_directories(dir);
+  const auto dir = test_support::TestTempDir();
   const auto exe = dir / "grasptune", lib = dir / "libgrasptune.so.0.1";
   std::ofstream(exe, std::ios::binary) << "program";
   std::ofstream(lib, std::ios::binary) << "library, first build";

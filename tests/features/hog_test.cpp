@@ -11,6 +11,7 @@
 #include "features/hog_pca.h"
 #include "synthetic_images.h"
 #include "util/error.h"
+#include "../common/test_support.h"
 
 namespace grasptune {
 namespace {
@@ -83,10 +84,10 @@ TEST(HogPca, RoundTripAndThreadCountGiveTheSameBytes) {
   std::mt19937_64 rng(3);
   fe.Fit(imgs, rng);
   const RowMatrixXf f2 = fe.Transform(imgs);
-  const int saved = omp_get_max_threads();
-  omp_set_num_threads(1);
-  const RowMatrixXf f1 = fe.Transform(imgs);
-  omp_set_num_threads(saved);
+  const RowMatrixXf f1 = [&] {
+    const test_support::ScopedThreadCount one(1);
+    return fe.Transform(imgs);
+  }();
   EXPECT_TRUE(f1 == f2);
   ArchiveWriter out("features");
   SaveFeatureExtractor(fe, out);

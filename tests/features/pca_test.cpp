@@ -15,6 +15,7 @@
 #include "synthetic_images.h"
 #include "util/error.h"
 #include "util/linalg.h"
+#include "../common/test_support.h"
 
 namespace grasptune {
 namespace {
@@ -199,16 +200,14 @@ TEST(Pca, SameBytesWhateverTheThreadCount) {
   // let it, and a 1,100-row Gram matrix: past the dense limit, so the
   // subspace iteration runs too.
   RowMatrixXf x = testing::LowRankImages(1100, 1200, 8, 0.05, 12);
-  const int saved = omp_get_max_threads();
   Pca one(6), two(6);
   std::mt19937_64 r1(1), r2(1);
-  omp_set_num_threads(1);
+  const test_support::ScopedThreadCount threads(1);
   one.Fit(x, r1);
   const RowMatrixXf f1 = one.Transform(x);
-  omp_set_num_threads(2);
+  threads.Set(2);
   two.Fit(x, r2);
   const RowMatrixXf f2 = two.Transform(x);
-  omp_set_num_threads(saved);
   EXPECT_EQ(one.basis(), two.basis());
   EXPECT_EQ(one.mean(), two.mean());
   EXPECT_EQ(f1, f2);
@@ -224,18 +223,19 @@ void ExpectSameBytesForThreadCounts(int n, int p, Pca::Form form, bool eight_bit
   if (eight_bit) x = testing::EightBit(x);
   TopEigenOptions o;
   o.full_decomposition_limit = 50;
-  const int saved = omp_get_max_threads();
   std::vector<std::unique_ptr<Pca>> fits;
-  for (int threads : {1, 2, 3}) {
-    auto pca = std::make_unique<Pca>(10);
-    pca->set_form(form);
-    pca->set_eigen_options(o);
-    std::mt19937_64 rng(1);
-    omp_set_num_threads(threads);
-    pca->Fit(x, rng);
-    fits.push_back(std::move(pca));
+  {
+    const test_support::ScopedThreadCount count(1);
+    for (int threads : {1, 2, 3}) {
+      auto pca = std::make_unique<Pca>(10);
+      pca->set_form(form);
+      pca->set_eigen_options(o);
+      std::mt19937_64 rng(1);
+      count.Set(threads);
+      pca->Fit(x, rng);
+      fits.push_back(std::move(pca));
+    }
   }
-  omp_set_num_threads(saved);
   // The fit itself is right, not merely repeatable.
   Eigen::VectorXd evr;
   const Eigen::MatrixXd ref = ReferenceBasis(x, 10, &evr);

@@ -8,6 +8,7 @@
 #include "grasp/grasp_table_json.h"
 #include "util/error.h"
 #include "util/json_text.h"
+#include "../common/test_support.h"
 
 namespace grasptune {
 namespace {
@@ -27,13 +28,9 @@ json Tripod() {
 }
 
 std::string ErrorOf(const std::string& text, const std::string& source = "my.json") {
-  try {
-    ParseGraspTable(text, source);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no error for " << text;
-  return "";
+  const std::string e = test_support::ErrorOf([&] { ParseGraspTable(text, source); });
+  if (e.empty()) ADD_FAILURE() << "no error for " << text;
+  return e;
 }
 
 std::string ClassError(const std::function<void(json&)>& edit, const char* list = "varied") {
@@ -190,7 +187,7 @@ TEST(GraspTableValidation, FileLevelMistakes) {
 }
 
 TEST(GraspTableValidation, MissingFileNamesIt) {
-  const auto path = std::filesystem::temp_directory_path() / "grasptune-no-such-table.json";
+  const auto path = test_support::TestTempDir() / "no-such-table.json";
   std::filesystem::remove(path);
   for (auto load : {+[](const std::filesystem::path& p) { ReadGraspTableFile(p); },
                     +[](const std::filesystem::path& p) { LoadGraspTable(p); }}) {

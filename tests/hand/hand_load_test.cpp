@@ -11,15 +11,14 @@
 
 #include "hand/hand_model.h"
 #include "util/error.h"
+#include "../common/test_support.h"
 
 namespace grasptune {
 namespace {
 namespace fs = std::filesystem;
 
 fs::path TempPath(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("grasptune_hand_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
+  return test_support::TestTempDir() / name;
 }
 
 void WriteBytes(const fs::path& p, const std::string& bytes) {

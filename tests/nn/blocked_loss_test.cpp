@@ -13,6 +13,7 @@
 #include "nn/mdn.h"
 #include "nn/mlp.h"
 #include "test_problems.h"
+#include "../common/test_support.h"
 
 namespace grasptune {
 namespace {
@@ -30,11 +31,9 @@ struct Evaluation {
 
 template <typename Loss>
 Evaluation EvaluateWithThreads(const Loss& loss, const Eigen::VectorXd& w, int threads) {
-  const int saved = omp_get_max_threads();
-  omp_set_num_threads(threads);
+  const test_support::ScopedThreadCount count(threads);
   Evaluation e;
   e.loss = loss.EvaluateWithGradient(w, &e.gradient);
-  omp_set_num_threads(saved);
   return e;
 }
 

@@ -7,6 +7,7 @@
 #include "nn/random.h"
 #include "test_problems.h"
 #include "util/error.h"
+#include "../common/test_support.h"
 
 namespace grasptune {
 namespace {
@@ -136,13 +137,11 @@ TEST(Mdn, SameBytesWhateverTheThreadCount) {
   }
   TrainOptions o = BishopOptions();
   o.optimizer_options.max_iterations = 8;
-  const int saved = omp_get_max_threads();
   Mdn one(d, 20, 3, 2), two(d, 20, 3, 2);
-  omp_set_num_threads(1);
+  const test_support::ScopedThreadCount threads(1);
   TrainMdn(one, x, t, {}, {}, o);
-  omp_set_num_threads(2);
+  threads.Set(2);
   TrainMdn(two, x, t, {}, {}, o);
-  omp_set_num_threads(saved);
   EXPECT_EQ(one.parameters(), two.parameters());
 }
 

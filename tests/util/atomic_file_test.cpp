@@ -9,14 +9,14 @@
 #include <filesystem>
 
 #include "util/error.h"
+#include "../common/test_support.h"
 
 namespace grasptune {
 namespace {
 namespace fs = std::filesystem;
 
 fs::path TestDir(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / fmt::format("grasptune_atomic_{}_{}", name, long(::getpid()));
-  fs::remove_all(dir);
+  fs::path dir = test_support::TestTempDir() / name;
   fs::create_directories(dir);
   return dir;
 }

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "util/error.h"
+#include "../common/test_support.h"
 
 namespace grasptune {
 namespace {
@@ -15,7 +16,7 @@ TEST(Png, GrayRoundTrip) {
   GrayImage img(7, 5);
   for (int y = 0; y < 5; ++y)
     for (int x = 0; x < 7; ++x) img.at(x, y) = static_cast<uint8_t>(x * 30 + y);
-  fs::path p = fs::temp_directory_path() / "gt_png_roundtrip.png";
+  fs::path p = test_support::TestTempDir() / "roundtrip.png";
   WritePng(p, img);
   GrayImage back = ReadPngGray(p);
   EXPECT_EQ(back.width, 7);
@@ -25,7 +26,7 @@ TEST(Png, GrayRoundTrip) {
 }
 
 TEST(Png, BadInputIsAClearError) {
-  fs::path p = fs::temp_directory_path() / "gt_not_a_png.png";
+  fs::path p = test_support::TestTempDir() / "not_a_png.png";
   { std::ofstream(p) << "not a png"; }
   EXPECT_THROW(ReadPngGray(p), Error);
   EXPECT_THROW(ReadPngGray("/nonexistent/x.png"), Error);
@@ -35,7 +36,7 @@ TEST(Png, BadInputIsAClearError) {
 }
 
 TEST(Png, FailedWriteLeavesNoFile) {
-  fs::path p = fs::temp_directory_path() / "gt_empty.png";
+  fs::path p = test_support::TestTempDir() / "empty.png";
   fs::remove(p);
   EXPECT_THROW(WritePng(p, GrayImage()), Error);
   EXPECT_FALSE(fs::exists(p));

@@ -12,18 +12,12 @@
 #include <vector>
 
 #include "util/error.h"
+#include "../common/test_support.h"
 
 namespace grasptune {
 namespace {
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_support::ErrorOf;
 
 // The helper of these tests (tests/util/isolated_helper_program.cpp), found
 // beside this test as a library finds grasptune-isolated-read.

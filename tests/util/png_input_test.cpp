@@ -11,6 +11,7 @@
 
 #include "util/error.h"
 #include "util/image.h"
+#include "../common/test_support.h"
 
 namespace grasptune {
 namespace {
@@ -59,7 +60,7 @@ PngSpec Spec(int width, int height, int color = PNG_COLOR_TYPE_GRAY, int depth =
 }
 
 fs::path Temp(const std::string& name) {
-  return fs::temp_directory_path() / ("gt_png_input_" + std::to_string(::getpid()) + "_" + name);
+  return test_support::TestTempDir() / name;
 }
 
 // One row of 8-bit samples per pixel list.

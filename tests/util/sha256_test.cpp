@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "util/error.h"
+#include "../common/test_support.h"
 
 namespace grasptune {
 namespace {
@@ -32,7 +33,7 @@ TEST(Sha256, PiecesGiveTheWholesDigest) {
 }
 
 TEST(Sha256, OfAFileAndOfAMissingOne) {
-  const auto path = std::filesystem::temp_directory_path() / fmt::format("gt_sha256_{}.bin", long(::getpid()));
+  const auto path = test_support::TestTempDir() / "abc.bin";
   std::ofstream(path, std::ios::binary) << "abc";
   EXPECT_EQ(Sha256OfFile(path, "hand model"), Sha256Hex("abc"));
   std::filesystem::remove(path);
