@@ -79,9 +79,12 @@ SAN_CMAKE = -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_C
 
 ASAN_CTEST = UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS) --timeout 1800
 
+# One ASan + UBSan build for the sanitizer tests and the fuzzers: its
+# objects also carry libFuzzer's coverage instrumentation (GRASPTUNE_FUZZ),
+# so that .ci/run, which runs both, builds the libraries under clang once.
 configure-asan:
 	@GRASPTUNE_WITH_CLANG=1 bash scripts/setup
-	@$(call gt_configure,build-asan,$(SAN_CMAKE) -DGRASPTUNE_SANITIZE=address$(comma)undefined)
+	@$(call gt_configure,build-asan,$(SAN_CMAKE) -DGRASPTUNE_SANITIZE=address$(comma)undefined -DGRASPTUNE_FUZZ=ON)
 
 test-sanitize-inputs: configure-asan
 	@cmake --build build-asan -j $(JOBS) --target $(SAN_INPUT_TARGETS)
@@ -96,11 +99,9 @@ test-sanitize: configure-asan
 	  TSAN_OPTIONS="halt_on_error=1 suppressions=$(CURDIR)/tests/tsan.supp" \
 	  ctest --output-on-failure -j $(JOBS) --timeout 1800 -R '$(TSAN_TESTS)'
 
-fuzz:
-	@GRASPTUNE_WITH_CLANG=1 bash scripts/setup
-	@$(call gt_configure,build-fuzz,$(SAN_CMAKE) -DGRASPTUNE_FUZZ=ON -DGRASPTUNE_TESTS=OFF)
-	@cmake --build build-fuzz -j $(JOBS) --target fuzz_archive fuzz_hdf5 fuzz_gltf fuzz_png fuzz_options fuzz_grasp_table
-	@bash scripts/fuzz build-fuzz $(FUZZ_SECONDS)
+fuzz: configure-asan
+	@cmake --build build-asan -j $(JOBS) --target fuzz_archive fuzz_hdf5 fuzz_gltf fuzz_png fuzz_options fuzz_grasp_table
+	@bash scripts/fuzz build-asan $(FUZZ_SECONDS)
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log build-asan build-tsan build-fuzz *.configure.log
