@@ -39,9 +39,11 @@ TEST(RunIsolated, AnErrorInTheHelperIsRethrownWithItsMessage) {
 }
 
 TEST(RunIsolated, ACrashIsAnErrorNamingWhatAndHow) {
+  // SIGSEGV (a sanitizer build turns it into its report and exit status 1).
   const std::string segv = ErrorOf([] { RunIsolated(Helper({"segv"})); });
-  EXPECT_EQ(segv.rfind("data set file 'x.h5': the reader crashed (signal " + std::to_string(SIGSEGV), 0), 0u)
-      << segv;
+  const bool by_signal =
+      segv.rfind("data set file 'x.h5': the reader crashed (signal " + std::to_string(SIGSEGV) + ", ", 0) == 0;
+  EXPECT_TRUE(by_signal || segv == "data set file 'x.h5': the reader crashed (exit status 1)") << segv;
   const std::string kill = ErrorOf([] { RunIsolated(Helper({"kill"})); });
   EXPECT_EQ(kill.rfind("data set file 'x.h5': the reader crashed (signal " + std::to_string(SIGKILL), 0), 0u)
       << kill;
