@@ -23,6 +23,7 @@
 #include "dataset/generator.h"
 #include "experiments/baseline.h"
 #include "grasp/grasp_table_json.h"
+#include "hand/hand_model.h"
 #include "experiments/paper_results.h"
 #include "experiments/presets.h"
 #include "experiments/protocol.h"
@@ -33,6 +34,7 @@
 #include "util/error.h"
 #include "util/json_text.h"
 #include "util/progress.h"
+#include "util/sha256.h"
 #include "util/version.h"
 
 namespace grasptune {
@@ -72,13 +74,19 @@ ReproduceDataset LoadDataset(const std::string& name, const GenerateOptions& g, 
   d.name = name;
   d.options = ParseJson(json);
   d.options_json = json;
+  // The options name the hand by its path, or as "default" (whatever file
+  // that resolves to): the mesh's content keys the data set and its runs.
+  const std::filesystem::path hand = g.hand_path.empty() ? HandModel::DefaultPath() : std::filesystem::path(g.hand_path);
+  d.hand_sha256 = Sha256OfFile(hand, "hand model");
+  d.cache_key = json + "\nhand sha256 " + d.hand_sha256;
   d.views = g.azimuths_deg;
   d.classes = g.classes;
-  // The file name hashes the options and the code that generates them: a
-  // change of the generator (a scatter model, say) that keeps the options
-  // text must not reuse a data set of the old code.
-  const std::string key = json + "\n" + CodeIdentity();
-  const auto path = std::filesystem::path(a.cache) / fmt::format("{}-{:016x}.h5", name, Fnv1a64(key.data(), key.size()));
+  // The file name hashes the options, the mesh and the code that generates
+  // them: a change of the generator (a scatter model, say) that keeps the
+  // options text must not reuse a data set of the old code.
+  const std::string file_key = d.cache_key + "\n" + CodeIdentity();
+  const auto path = std::filesystem::path(a.cache) /
+                    fmt::format("{}-{:016x}.h5", name, Fnv1a64(file_key.data(), file_key.size()));
   d.file = path.string();
   if (std::filesystem::exists(path)) {
     try {
@@ -219,7 +227,7 @@ void RunReproduce(const ReproduceArgs& a) {
   long reused = 0, computed = 0;
   std::vector<ReproduceEntry> entries;
   for (const auto& d : datasets) {
-    const std::string& dataset_key = d.options_json;
+    const std::string& dataset_key = d.cache_key;
     for (const auto& spec : d.experiments) {
       std::vector<size_t> first(options.methods.size());
       for (size_t m = 0; m < options.methods.size(); ++m) {

@@ -12,8 +12,11 @@
 
 #include "dataset/generator.h"
 #include "util/atomic_file.h"
+#include "util/loaded_objects.h"
 #include "util/error.h"
 #include "util/json_text.h"
+#include "../common/test_support.h"
+#include "../common/small_dataset.h"
 
 namespace grasptune {
 namespace {
@@ -25,16 +28,7 @@ struct CacheFixture {
   ProtocolOptions options;
   std::vector<MethodRun> runs;  // every method, repeat 1
   CacheFixture() {
-    GenerateOptions o;
-    o.classes = {"PG", "WH"};
-    o.azimuths_deg = {0, 20};
-    o.actions = 6;
-    o.action.frames = 8;
-    o.render.width = 24;
-    o.render.height = 33;
-    o.render.supersample = 1;
-    o.seed = 5;
-    data = GenerateDataset(o);
+    data = GenerateDataset(test_support::SmallDatasetOptions({0, 20}, 6, 8, 5));
     spec = ExperimentsForViews({0, 20}, {"PG", "WH"}).front();
     options.repeats = 2;
     options.seed = 11;
@@ -108,8 +102,7 @@ TEST(RunCache, DamagedBytesAreAnErrorAndAnUnusableFileIsSkipped) {
   flipped[flipped.size() / 2] ^= 0x5a;
   EXPECT_THROW(DeserializeRun(flipped, "flipped"), Error);
 
-  const fs::path dir = fs::temp_directory_path() / ("gt_run_cache_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = test_support::TestTempDir();
   std::string why;
   EXPECT_FALSE(LoadCachedRun(dir / "none.run", &why).has_value());
   EXPECT_TRUE(why.empty());  // absent is not unusable
@@ -172,6 +165,37 @@ TEST(RunCache, TheKeyChangesWithWhatDeterminesTheRunOnly) {
   EXPECT_FALSE(differs(k, p));
   EXPECT_NE(RunCacheFileName(k, o).find("paper-DA-TEST-action-tuned-best-r1-"), std::string::npos);
   EXPECT_FALSE(CodeIdentity().empty());
+}
+
+// The code identity hashes each object's bytes: a rebuilt library (another
+// file content under the same name) is other code, so its runs are computed
+// afresh.
+TEST(RunCache, CodeIdentityChangesWithAnyLibrarysBytes) {
+  const auto dir = test_support::TestTempDir();
+  const auto exe = dir / "grasptune", lib = dir / "libgrasptune.so.0.1";
+  std::ofstream(exe, std::ios::binary) << "program";
+  std::ofstream(lib, std::ios::binary) << "library, first build";
+  const std::string first = CodeIdentityOf({exe, lib});
+  EXPECT_EQ(CodeIdentityOf({exe, lib}), first);
+  EXPECT_NE(first.find(" grasptune:"), std::string::npos) << first;
+  EXPECT_NE(first.find(" libgrasptune.so.0.1:"), std::string::npos) << first;
+  std::ofstream(lib, std::ios::binary) << "library, rebuilt";
+  EXPECT_NE(CodeIdentityOf({exe, lib}), first);
+  EXPECT_NE(CodeIdentityOf({exe}), first);
+  std::filesystem::remove_all(dir);
+  EXPECT_NE(CodeIdentityOf({exe, lib}).find("grasptune:unreadable"), std::string::npos);
+}
+
+// This test program's identity covers the program itself (a static build:
+// no grasptune library loaded) and never a system library.
+TEST(RunCache, TheProcesssObjectsAreTheExecutableAndGrasptunesLibraries) {
+  const auto objects = GrasptuneObjects();
+  ASSERT_FALSE(objects.empty());
+  EXPECT_EQ(objects[0], std::filesystem::canonical("/proc/self/exe"));
+  for (const auto& p : objects) EXPECT_EQ(p.filename().string().find("libc."), std::string::npos) << p;
+  bool libc = false;
+  for (const auto& p : LoadedObjects()) libc = libc || p.filename().string().rfind("libc.so", 0) == 0;
+  EXPECT_TRUE(libc) << "LoadedObjects() lists the shared libraries too";
 }
 
 TEST(RunCache, AMethodAloneGivesTheSameRunAsBesideTheOthers) {
