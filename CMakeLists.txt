@@ -407,6 +407,8 @@ add_test(NAME cli_grasp_table
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/cli/grasp_table_test.py $<TARGET_FILE:grasptune>
                  ${CMAKE_SOURCE_DIR}/data/hand/right.glb ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-grasp-table)
 set_tests_properties(cli_grasp_table PROPERTIES TIMEOUT 300)
+# README.md and docs/, the results tables script, pip install (cmake/docs_tests.cmake).
+include(cmake/docs_tests.cmake)
 # The longest tests first (CTest starts tests by decreasing COST), so that
 # none of them is left running alone at the end of `ctest -j`.
 set_tests_properties(cli_interrupt_and_reuse PROPERTIES COST 100)
