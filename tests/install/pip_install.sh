@@ -46,6 +46,7 @@ print(re.search(r"```python\n(.*?)```", section, re.S).group(1))
 PY
 [ -s quick_start.py ] || { echo "README.md has no Python quick start"; exit 1; }
 LD_PRELOAD=$preload "$venv/bin/python" quick_start.py | tee quick_start.txt
-grep -q '^(5, 16)' quick_start.txt
+grep -q '^(36, 16)' quick_start.txt
+grep -q 'grasps recognised' quick_start.txt
 [ -f small.h5 ] && [ -f small.gtm ]
 echo "pip_install: installed into $venv and ran the README's Python quick start"
