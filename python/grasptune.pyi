@@ -55,6 +55,13 @@ class Dataset:
     def source(self) -> str: ...
     @property
     def generator_options(self) -> dict[str, Any]: ...
+    def subset(
+        self,
+        *,
+        classes: Sequence[str] | None = None,  # class names
+        views: Sequence[float] | None = None,  # view azimuths, degrees
+        actions: Sequence[int] | None = None,  # action indices within their class
+    ) -> Dataset: ...
 
 class Estimate:
     def __len__(self) -> int: ...
@@ -124,7 +131,7 @@ def generate(
     noise_deg: float | None = None,
     supersample: int | None = None,
     render_object: bool = False,
-    grasp_table: _Path | None = None,  # JSON grasp table: adds or replaces classes (README, "Grasp tables")
+    grasp_table: _Path | None = None,  # JSON grasp table: adds or replaces classes (docs/grasp-tables.md)
     progress: bool = True,
 ) -> Dataset: ...
 def save_dataset(dataset: Dataset, path: _Path) -> None: ...
@@ -154,3 +161,14 @@ def train(
     progress: bool = True,
 ) -> Model: ...
 def load_model(path: _Path) -> Model: ...
+def evaluate(
+    model: Model,
+    dataset: Dataset,
+    *,
+    views: Sequence[float] | None = None,
+    paper: str | None = None,
+    soft: float | None = None,
+    threads: int = 0,
+) -> dict[str, Any]: ...  # what `grasptune eval --json` writes
+def read_png(path: _Path, *, size: tuple[int, int] | None = None) -> npt.NDArray[np.uint8]: ...  # (H, W)
+

@@ -23,6 +23,7 @@ PYBIND11_MODULE(grasptune, m) {
   m.attr("joint_names") = names;
   BindDataset(m);
   BindModel(m);
+  BindImage(m);
 }
 
 }  // namespace grasptune::python

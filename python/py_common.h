@@ -74,5 +74,6 @@ class Progress {
 
 void BindDataset(py::module_& m);
 void BindModel(py::module_& m);
+void BindImage(py::module_& m);
 
 }  // namespace grasptune::python

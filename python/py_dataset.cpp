@@ -6,6 +6,7 @@
 
 #include "dataset/dataset.h"
 #include "dataset/dataset_presets.h"
+#include "dataset/dataset_subset.h"
 #include "dataset/generator.h"
 #include "grasp/grasp_table_json.h"
 #include "hand/angles.h"
@@ -113,7 +114,26 @@ void BindDataset(py::module_& m) {
       .def_property_readonly("version", [](const PyDataset& d) { return d.data.version; })
       .def_property_readonly("source", [](const PyDataset& d) { return d.source; })
       .def_property_readonly("generator_options",
-                             [](const PyDataset& d) { return JsonToPython(d.data.generator_options_json); });
+                             [](const PyDataset& d) { return JsonToPython(d.data.generator_options_json); })
+      .def(
+          "subset",
+          [](const PyDataset& d, std::optional<std::vector<std::string>> classes,
+             std::optional<std::vector<double>> views, std::optional<std::vector<int>> actions) {
+            DatasetSelection s;
+            if (classes) s.classes = *classes;
+            if (views) s.views = *views;
+            if (actions) s.actions = *actions;
+            PyDataset out;
+            out.source = d.source;
+            py::gil_scoped_release release;
+            out.data = SelectDataset(d.data, s, d.source);
+            return out;
+          },
+          py::kw_only(), py::arg("classes") = py::none(), py::arg("views") = py::none(),
+          py::arg("actions") = py::none(),
+          "The frames of some grasp classes (names), view azimuths (degrees) and actions (indices within\n"
+          "their class), in their order; None keeps every value. Labels, class_names and the objects of the\n"
+          "actions kept are those of this data set; a value it lacks is a ValueError.");
 
   m.def(
       "generate",

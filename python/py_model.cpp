@@ -11,6 +11,7 @@
 #include "bank/uncertainty.h"
 #include "experiments/bank_builder.h"
 #include "experiments/presets.h"
+#include "experiments/results_files.h"
 #include "hand/angles.h"
 #include "nn/optimizer.h"
 #include "py_common.h"
@@ -204,6 +205,36 @@ void BindModel(py::module_& m) {
         return OnFile(path, true, [&] { return Wrap(ModuleBank::Load(path), path.string()); });
       },
       py::arg("path"), "Reads a model file written by `grasptune train` or Model.save.");
+
+  m.def(
+      "evaluate",
+      [](const PyModel& model, const PyDataset& data, std::optional<std::vector<double>> views,
+         std::optional<std::string> paper, std::optional<double> soft, int threads) {
+        // As `grasptune eval MODEL DATA --json`: the test actions the model
+        // recorded, its classes, its module views unless `views` is given.
+        EstimateOptions options;
+        options.threads = threads;
+        if (soft) {
+          if (!(*soft > 0)) Fail("evaluate: soft must be a positive temperature, got {}", *soft);
+          options.soft_combination = true;
+          options.temperature = *soft;
+        }
+        std::string why;
+        if (!options.IsValid(&why)) Fail("evaluate: {}", why);
+        nlohmann::json j;
+        {
+          py::gil_scoped_release release;
+          const Evaluation ev = EvaluateBank(model.bank, data.data, data.source, BankClasses(model.bank),
+                                             views ? *views : BankViews(model.bank), options);
+          j = EvaluationToJson(ev, model.source, data.source, paper.value_or(""), soft.value_or(0));
+        }
+        return JsonToPython(j);
+      },
+      py::arg("model"), py::arg("dataset"), py::kw_only(), py::arg("views") = py::none(),
+      py::arg("paper") = py::none(), py::arg("soft") = py::none(), py::arg("threads") = 0,
+      "Evaluates the model on the test actions it recorded, as `grasptune eval --json`: a dict with\n"
+      "'rows' (per class and view: frames, rms, enorm_mean, enorm_std, esel_pct, joint_rmse, paper) and\n"
+      "'confusion'. paper: 'DA-TEST', 'DV-TEST-1' or 'DV-TEST-2' puts the paper's figures in each row.");
 
   m.def(
       "train",

@@ -5,14 +5,12 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "features/projection_kernel_choice.h"
 #include "cli/cli.h"
 #include "experiments/bank_builder.h"
 #include "experiments/results_files.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/json_text.h"
-#include "util/version.h"
 
 namespace grasptune {
 namespace {
@@ -40,15 +38,7 @@ void RunEval(const EvalArgs& a) {
   std::printf("%s", FormatComparisonTable(a.paper.empty() ? "eval" : a.paper, ev.groups).c_str());
   std::printf("eval: %zu test frames in %.2f s\n", ev.predictions.size(), ev.seconds);
   if (!a.json.empty()) {
-    nlohmann::json rows = nlohmann::json::array();
-    for (const auto& g : ev.groups) rows.push_back(GroupToJson(a.paper, g));
-    nlohmann::json j = {{"version", kVersion},
-                        {"kernel", ProjectionKernelName()},
-                        {"model", a.model},
-                        {"data", a.data},
-                        {"rows", rows},
-                        {"confusion", ConfusionToJson(ev.confusion)},
-                        {"soft_temperature", a.soft > 0 ? nlohmann::json(a.soft) : nlohmann::json(nullptr)}};
+    const nlohmann::json j = EvaluationToJson(ev, a.model, a.data, a.paper, a.soft);
     WriteFileAtomic(a.json, DumpJson(j, 2) + "\n");
     std::printf("eval: wrote %s\n", a.json.c_str());
   }

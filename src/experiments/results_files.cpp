@@ -5,9 +5,12 @@
 
 #include <fmt/format.h>
 
+#include "experiments/bank_builder.h"
 #include "experiments/paper_results.h"
+#include "features/projection_kernel_choice.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/version.h"
 
 namespace grasptune {
 namespace {
@@ -127,6 +130,19 @@ std::vector<Prediction> ReadPredictionsCsv(const std::filesystem::path& path) {
     }
   }
   return out;
+}
+
+nlohmann::json EvaluationToJson(const Evaluation& ev, const std::string& model, const std::string& data,
+                                const std::string& experiment, double soft_temperature) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& g : ev.groups) rows.push_back(GroupToJson(experiment, g));
+  return {{"version", kVersion},
+          {"kernel", ProjectionKernelName()},
+          {"model", model},
+          {"data", data},
+          {"rows", rows},
+          {"confusion", ConfusionToJson(ev.confusion)},
+          {"soft_temperature", soft_temperature > 0 ? nlohmann::json(soft_temperature) : nlohmann::json(nullptr)}};
 }
 
 }  // namespace grasptune

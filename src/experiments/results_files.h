@@ -23,6 +23,14 @@ std::string FormatComparisonMarkdown(const std::string& experiment, const std::v
 nlohmann::json GroupToJson(const std::string& experiment, const GroupMetrics& g);
 nlohmann::json ConfusionToJson(const ConfusionMatrix& c);
 
+struct Evaluation;
+// What `grasptune eval --json` writes and Python's evaluate returns:
+// {"version","kernel","model","data","rows":[GroupToJson(experiment, g)...],
+//  "confusion","soft_temperature" (null when <= 0)}. `experiment` ("" or a
+// paper experiment's name) picks the paper's figures put beside each row.
+nlohmann::json EvaluationToJson(const Evaluation& ev, const std::string& model, const std::string& data,
+                                const std::string& experiment, double soft_temperature);
+
 void WritePredictionsCsv(const std::filesystem::path& path, const std::vector<Prediction>& predictions);
 // Throws Error naming the file and line when malformed.
 std::vector<Prediction> ReadPredictionsCsv(const std::filesystem::path& path);

@@ -48,5 +48,6 @@ PY
 LD_PRELOAD=$preload "$venv/bin/python" quick_start.py | tee quick_start.txt
 grep -q '^(36, 16)' quick_start.txt
 grep -q 'grasps recognised' quick_start.txt
+[ "$(grep -c ' RMS ' quick_start.txt)" = 6 ]  # gt.evaluate: one row per (class, view)
 [ -f small.h5 ] && [ -f small.gtm ]
 echo "pip_install: installed into $venv and ran the README's Python quick start"
