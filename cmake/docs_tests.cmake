@@ -1,5 +1,6 @@
 # Tests of what a user reads and installs: README.md and docs/ (lengths, no
-# history), the results tables script, and pip install of the Python module.
+# history), the results tables script, pip install of the Python module and
+# the README's command-line quick start.
 add_test(NAME docs_check COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_docs.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(docs_check PROPERTIES TIMEOUT 60)
 
@@ -17,3 +18,10 @@ if(GRASPTUNE_PYTHON)
   set_tests_properties(python_pip_install PROPERTIES TIMEOUT 300 COST 40
                        ENVIRONMENT "${GT_SANITIZE_PYTHON_ENV}")
 endif()
+
+# The README's command-line quick start, as written there.
+add_test(NAME readme_quick_start
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/readme_quick_start.sh ${CMAKE_SOURCE_DIR}/README.md
+                 $<TARGET_FILE:grasptune> ${CMAKE_BINARY_DIR}/test-readme)
+set_tests_properties(readme_quick_start PROPERTIES TIMEOUT 300 COST 45
+                     ENVIRONMENT "GRASPTUNE_HAND=${CMAKE_SOURCE_DIR}/data/hand/right.glb")
