@@ -60,15 +60,15 @@ def fmt(value, pattern, missing="-"):
 
 
 def headline(results):
-    head = ["data set", "experiment", "action-tuned", *BASELINES, "paper",
-            "action-tuned E_NORM (deg)", "action-tuned E_SEL", "paper E_SEL"]
+    head = ["data set", "experiment", "RMS action-tuned", *(f"RMS {b}" for b in BASELINES), "RMS paper",
+            "E_NORM action-tuned (deg)", "E_SEL action-tuned", "E_SEL paper"]
     lines = ["| " + " | ".join(head) + " |", "|---|---|" + "---:|" * (len(head) - 2)]
     for (dataset, name), entries in groups(results).items():
         ours = find(entries, "action-tuned")
         if ours is None:
             continue
         cells = [f"`{dataset}`", f"{name} ({PAPER_TABLES[name]})" if name in PAPER_TABLES else name,
-                 f"**{mean_of(ours, 'rms_mean'):.3f}**"]
+                 f"{mean_of(ours, 'rms_mean'):.3f}"]
         for b in BASELINES:
             e = find(entries, b)
             cells.append(fmt(e and mean_of(e, "rms_mean"), "{:.3f}"))

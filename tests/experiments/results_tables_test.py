@@ -35,7 +35,7 @@ for row, (dataset, name, e) in zip(rows, pairs):
     cells = [c.strip() for c in row.strip("|").split("|")]
     assert cells[0] == f"`{dataset}`" and cells[1].startswith(name), (cells, dataset, name)
     want = statistics.fmean(r["rms_mean"] for r in e["summary"])
-    assert cells[2] == f"**{want:.3f}**", (cells[2], want)
+    assert cells[2] == f"{want:.3f}", (cells[2], want)
     enorm = statistics.fmean(r["enorm_mean"] for r in e["summary"])
     assert f"{enorm:.1f}" in cells, (cells, enorm)
 

@@ -28,7 +28,9 @@ ls "$site"/grasptune*.so > /dev/null || { echo "no module in $site"; exit 1; }
 if [ -f "$src/data/hand/right.glb" ]; then
   cmp "$src/data/hand/right.glb" "$venv/share/grasptune/hand/right.glb"
 fi
-"$venv/bin/pip" show grasptune | grep -q '^Version: '
+# (Into a file: grep -q closing the pipe early would fail pip under pipefail.)
+"$venv/bin/pip" show grasptune > "$work/show.txt"
+grep -q '^Version: ' "$work/show.txt"
 
 # The module imported is the installed one.
 cd "$work"
