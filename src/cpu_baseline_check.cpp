@@ -94,7 +94,7 @@ size_t FormatBaselineMessage(unsigned missing, char* buf, size_t size) {
     first = false;
   }
   Append(buf, size, &len,
-         ".\nBuild it on this machine with 'cmake -DGRASPTUNE_NATIVE=ON' (see README.md), or run it on an "
+         ".\nBuild it on this machine with 'cmake -DGRASPTUNE_NATIVE=ON' (see docs/development.md), or run it on an "
          "x86-64-v3 CPU (Intel Haswell, AMD Zen or later).\n");
   return len;
 }

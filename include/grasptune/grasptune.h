@@ -46,7 +46,7 @@ struct GenerateSettings {
   int actions = 0, frames = 0, width = 0, height = 0;
   std::int64_t seed = -1;
   int threads = 0;
-  // A JSON grasp table (README, "Grasp tables") whose classes add to or
+  // A JSON grasp table (docs/grasp-tables.md) whose classes add to or
   // replace the built-in ones; empty: the built-in classes only.
   std::string grasp_table;
 };

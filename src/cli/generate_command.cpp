@@ -129,7 +129,7 @@ void AddGenerateCommand(CLI::App& app) {
   cmd->add_flag("--render-object", options->render_object,
                 "Render the grasped object too (off: the hand alone, as in the paper)");
   cmd->add_option("--grasp-table", args->grasp_table,
-                  "JSON grasp table (README, \"Grasp tables\"; e.g. examples/grasp_tripod.json): its classes "
+                  "JSON grasp table (docs/grasp-tables.md; e.g. examples/grasp_tripod.json): its classes "
                   "are added to the built-in ones, or replace those of the same name");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");
   cmd->add_option("-o,--output", args->output, "Output HDF5 file")->required();

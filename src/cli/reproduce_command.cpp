@@ -362,7 +362,7 @@ void AddReproduceCommand(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--hand", a->hand, "Hand model (glTF; default data/hand/right.glb)");
   cmd->add_option("--grasp-table", a->grasp_table,
-                  "JSON grasp table (README, \"Grasp tables\") whose classes replace the built-in ones of the "
+                  "JSON grasp table (docs/grasp-tables.md) whose classes replace the built-in ones of the "
                   "same name (the data sets' PG and WH) or add to them");
   cmd->add_flag("--quick", a->quick, "One grid point per network and short training (a smoke test, not the paper)");
   cmd->add_flag("--fresh", a->fresh,
