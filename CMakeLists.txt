@@ -407,6 +407,12 @@ add_test(NAME cli_grasp_table
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/cli/grasp_table_test.py $<TARGET_FILE:grasptune>
                  ${CMAKE_SOURCE_DIR}/data/hand/right.glb ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-grasp-table)
 set_tests_properties(cli_grasp_table PROPERTIES TIMEOUT 300)
+# Issue 28: a model with image normalisation finds the hand in 640 x 480 PNGs
+# (frames pasted at a random place and scale) as well as in the frames alone.
+add_test(NAME cli_large_frame
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/cli/large_frame_test.py $<TARGET_FILE:grasptune>
+                 ${CMAKE_SOURCE_DIR}/data/hand/right.glb ${CMAKE_BINARY_DIR}/test-large-frame)
+set_tests_properties(cli_large_frame PROPERTIES TIMEOUT 300 COST 50)
 # The longest tests first (CTest starts tests by decreasing COST), so that
 # none of them is left running alone at the end of `ctest -j`.
 set_tests_properties(cli_interrupt_and_reuse PROPERTIES COST 100)

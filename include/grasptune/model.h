@@ -50,6 +50,9 @@ class Model {
   // What `grasptune info --json` prints.
   std::string DescribeJson() const;
   // n 8-bit gray images of image_width() x image_height(), row-major, one after another.
+  // A model trained with image normalisation (preset best) first brings each
+  // to its canonical framing and intensity, as training did; an image with no
+  // hand region (or two) is an Error naming its index.
   EstimateResult Estimate(const std::uint8_t* images, std::size_t n, const EstimateSettings& settings = {}) const;
 
   Model(Model&&) noexcept;

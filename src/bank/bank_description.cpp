@@ -71,6 +71,7 @@ nlohmann::json DescribeBank(const ModuleBank& bank) {
   const FeatureExtractor& fe = bank.extractor();
   return {{"grasptune_version", kVersion},
           {"features", {{"name", fe.name()}, {"inputs", fe.input_dim()}, {"components", fe.output_dim()}}},
+          {"normalization", bank.normalizer().ToJson()},
           {"modules", modules},
           {"info", bank.info()}};
 }
@@ -83,6 +84,9 @@ std::string DescribeBankText(const ModuleBank& bank, const std::string& source) 
   if (info.contains("image_width") && info.contains("image_height"))
     out += fmt::format(" ({}x{} images)", DumpJson(info["image_width"]), DumpJson(info["image_height"]));
   out += '\n';
+  out += bank.normalizer().enabled()
+             ? "  normalisation: hand framed and gray levels matched before features (frames of any size)\n"
+             : "  normalisation: none (raw frames of the training size)\n";
   if (info.contains("split")) {
     const nlohmann::json& split = info["split"];
     out += fmt::format("  split: {} actions per class for training/validation/test (seed {})\n", split.value("split", std::string("?")),

@@ -14,7 +14,10 @@ namespace grasptune {
 namespace {
 
 // Bumped whenever the fields below change; older files are refused by name.
-constexpr int64_t kBankFormat = 3;  // 2: the inverse model's linear skip path; 3: its pose range
+// 2: the inverse model's linear skip path; 3: its pose range; 4: the image
+// normalisation (a format-3 file loads as a bank without one).
+constexpr int64_t kBankFormat = 4;
+constexpr int64_t kOldestBankFormat = 3;
 constexpr int64_t kMaxModules = 100000;
 
 }  // namespace
@@ -26,6 +29,7 @@ std::string ModuleBank::SaveToBytes() const {
   w.Str("grasptune_version", kVersion);
   w.Str("info", DumpJson(info_));
   SaveFeatureExtractor(*extractor_, w);
+  normalizer_.Save(w);
   w.I64("modules", int64_t(modules_.size()));
   for (const auto& m : modules_) {
     ArchiveWriter c("module");
@@ -55,8 +59,9 @@ ModuleBank ModuleBank::Load(const std::filesystem::path& path) {
 ModuleBank ModuleBank::LoadFromBytes(const std::string& bytes, const std::string& source) {
   ArchiveReader r(bytes, "system", source);
   const int64_t format = r.I64("bank_format");
-  if (format != kBankFormat)
-    Fail("model file '{}' has system format {}, this grasptune reads format {}", source, format, kBankFormat);
+  if (format < kOldestBankFormat || format > kBankFormat)
+    Fail("model file '{}' has system format {}, this grasptune reads formats {} to {}", source, format,
+         kOldestBankFormat, kBankFormat);
   r.Str("grasptune_version");  // informative only; the format number decides compatibility
   nlohmann::json info;
   try {
@@ -65,6 +70,7 @@ ModuleBank ModuleBank::LoadFromBytes(const std::string& bytes, const std::string
     Fail("model file '{}': its info record is not JSON ({})", source, e.what());
   }
   std::unique_ptr<FeatureExtractor> fe = LoadFeatureExtractor(r);
+  FrameNormalizer normalizer = format >= 4 ? FrameNormalizer::Load(r) : FrameNormalizer();
   const int64_t count = r.I64("modules");
   if (count < 1 || count > kMaxModules) Fail("model file '{}' is corrupt (module count {})", source, count);
   std::vector<Module> modules;
@@ -92,7 +98,7 @@ ModuleBank ModuleBank::LoadFromBytes(const std::string& bytes, const std::string
     }
     modules.push_back(std::move(m));
   }
-  return ModuleBank(std::move(fe), std::move(modules), std::move(info));
+  return ModuleBank(std::move(fe), std::move(modules), std::move(info), std::move(normalizer));
 }
 
 }  // namespace grasptune

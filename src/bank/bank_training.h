@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bank/module.h"
+#include "features/frame_normalization.h"
 
 namespace grasptune {
 
@@ -52,6 +53,10 @@ struct BankTrainOptions {
   // chosen on validation frames); kModule, a ridge map on the module's frames
   // alone; kNone, the paper's MDN alone.
   SkipPath mdn_skip = SkipPath::kShared;
+  // Every frame brought to the canonical framing and intensity before
+  // features, in training and estimation (features/frame_normalization.h);
+  // disabled: raw frames, as the paper.
+  FrameNormalizationOptions normalization;  // enabled by the constructor
   uint64_t seed = 1;
   int threads = 0;  // 0: OpenMP's default
   BankTrainOptions();

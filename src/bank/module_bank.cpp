@@ -17,6 +17,7 @@ constexpr int kBlock = 32;
 
 struct BlockScratch {
   std::vector<float> pixels;
+  std::vector<uint8_t> normalized;  // the block's frames after the bank's normalisation
   RowMatrixF candidates;  // n x (M * 16)
   GroupScratch group;
 };
@@ -40,9 +41,14 @@ bool EstimateOptions::IsValid(std::string* error) const {
   return true;
 }
 
-ModuleBank::ModuleBank(std::unique_ptr<FeatureExtractor> extractor, std::vector<Module> modules, nlohmann::json info)
-    : extractor_(std::move(extractor)), modules_(std::move(modules)), info_(std::move(info)) {
+ModuleBank::ModuleBank(std::unique_ptr<FeatureExtractor> extractor, std::vector<Module> modules, nlohmann::json info,
+                       FrameNormalizer normalizer)
+    : extractor_(std::move(extractor)), modules_(std::move(modules)), info_(std::move(info)),
+      normalizer_(std::move(normalizer)) {
   if (!extractor_) Fail("module bank: no feature extractor");
+  if (normalizer_.enabled() && normalizer_.width() * normalizer_.height() != extractor_->input_dim())
+    Fail("module bank: the normalisation makes {}x{} frames, the extractor reads {} pixels", normalizer_.width(),
+         normalizer_.height(), extractor_->input_dim());
   if (modules_.empty()) Fail("module bank: no modules");
   for (size_t i = 0; i < modules_.size(); ++i)
     for (size_t j = 0; j < i; ++j)
@@ -72,13 +78,36 @@ int ModuleBank::FindModule(const ModuleKey& key) const {
   return -1;
 }
 
+Framing ModuleBank::NormalizeFrame(const uint8_t* image, int width, int height, uint8_t* out,
+                                   const std::string& name) const {
+  if (!normalizer_.enabled()) Fail("{}: the model has no image normalisation (it was trained on raw frames)", name);
+  return normalizer_.Normalize(image, width, height, out, name);
+}
+
+namespace {
+
+// The block's frames as the projector must see them: normalised into the
+// scratch buffer when the bank normalises, else the caller's bytes.
+const uint8_t* BlockFrames(const FrameNormalizer& fn, bool already, const uint8_t* images, int n, size_t row0,
+                           int pixels, std::vector<uint8_t>& scratch) {
+  if (!fn.enabled() || already) return images;
+  scratch.resize(size_t(n) * pixels);
+  fn.NormalizeBatch(images, size_t(n), scratch.data(), row0, 1);
+  return scratch.data();
+}
+
+}  // namespace
+
 RowMatrixF ModuleBank::Features(const uint8_t* images, size_t n, int threads) const {
   RowMatrixF f(n, projector_.dims());
   const long blocks = long((n + kBlock - 1) / kBlock);
   ParallelFor(blocks, threads, [&](long b) {
     const size_t r0 = size_t(b) * kBlock;
     const int rows = int(std::min<size_t>(kBlock, n - r0));
-    projector_.Project(images + r0 * projector_.pixels(), rows, f.data() + r0 * f.cols(), ThreadScratch().pixels);
+    BlockScratch& s = ThreadScratch();
+    const uint8_t* frames =
+        BlockFrames(normalizer_, false, images + r0 * projector_.pixels(), rows, r0, projector_.pixels(), s.normalized);
+    projector_.Project(frames, rows, f.data() + r0 * f.cols(), s.pixels);
   });
   return f;
 }
@@ -114,7 +143,9 @@ void ModuleBank::EstimateBlock(const uint8_t* images, int n, const EstimateOptio
   BlockScratch& s = ThreadScratch();
   const int m = num_modules();
   float* x = out->features.data() + row0 * out->features.cols();
-  projector_.Project(images, n, x, s.pixels);
+  const uint8_t* frames =
+      BlockFrames(normalizer_, options.frames_normalized, images, n, row0, projector_.pixels(), s.normalized);
+  projector_.Project(frames, n, x, s.pixels);
   s.candidates.resize(n, m * kNumAngles);
   float* err = out->errors.data() + row0 * m;
   groups_.Evaluate(x, n, s.candidates.data(), err, s.group);

@@ -15,6 +15,7 @@
 #include "bank/module.h"
 #include "bank/module_group.h"
 #include "features/feature_extractor.h"
+#include "features/frame_normalization.h"
 
 namespace grasptune {
 
@@ -24,6 +25,9 @@ struct EstimateOptions {
   bool soft_combination = false;
   double temperature = 1.0;  // in squared feature units
   int threads = 0;           // 0: OpenMP's default
+  // The images have already been through the bank's normalisation (e.g. a
+  // larger frame cropped and normalised by NormalizeFrame): not applied again.
+  bool frames_normalized = false;
   bool IsValid(std::string* error) const;
 };
 
@@ -38,7 +42,8 @@ struct Estimates {
 class ModuleBank {
  public:
   ModuleBank() = default;
-  ModuleBank(std::unique_ptr<FeatureExtractor> extractor, std::vector<Module> modules, nlohmann::json info = {});
+  ModuleBank(std::unique_ptr<FeatureExtractor> extractor, std::vector<Module> modules, nlohmann::json info = {},
+             FrameNormalizer normalizer = {});
   ModuleBank(ModuleBank&&) noexcept;
   ModuleBank& operator=(ModuleBank&&) noexcept;
   ~ModuleBank();
@@ -48,12 +53,21 @@ class ModuleBank {
   int num_modules() const { return int(modules_.size()); }
   int FindModule(const ModuleKey& key) const;  // -1 when absent
   int pixels() const { return projector_.pixels(); }
+  // The image normalisation applied to every frame before features (disabled
+  // in models trained without it and in files older than format 4).
+  const FrameNormalizer& normalizer() const { return normalizer_; }
+  // Any gray frame (any size) -> the normalised frame of the bank's size in
+  // `out` (pixels() bytes); what was measured. Throws Error naming `name`
+  // when the frame has no hand region or the bank has no normalisation.
+  Framing NormalizeFrame(const uint8_t* image, int width, int height, uint8_t* out, const std::string& name) const;
   // What the bank was trained from and how (data set options, split, grid,
   // summaries): free-form JSON saved with the model.
   const nlohmann::json& info() const { return info_; }
   nlohmann::json& info() { return info_; }
 
-  // images: n * pixels() bytes (8-bit gray, row-major, the training size).
+  // images: n * pixels() bytes (8-bit gray, row-major, the training size),
+  // normalised first when the bank has a normalisation (errors name the image
+  // by its index in the batch).
   Estimates Estimate(const uint8_t* images, size_t n, const EstimateOptions& options = {}) const;
   // Same, reusing `out`'s buffers (no allocation once warm, for one image at a time).
   void EstimateInto(const uint8_t* images, size_t n, const EstimateOptions& options, Estimates* out) const;
@@ -74,6 +88,7 @@ class ModuleBank {
   std::unique_ptr<FeatureExtractor> extractor_;
   std::vector<Module> modules_;
   nlohmann::json info_;
+  FrameNormalizer normalizer_;
   ImageProjector projector_;
   ModuleGroups groups_;  // the modules compiled for estimation
 };

@@ -1,5 +1,8 @@
 // grasptune estimate: joint angles, grasp class and viewpoint of new images.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -28,7 +31,9 @@ struct EstimateArgs {
 
 struct Inputs {
   std::vector<std::string> names;
-  std::vector<uint8_t> pixels;
+  std::vector<uint8_t> pixels;  // what the model reads: normalised when the model normalises
+  std::vector<GrayImage> shown;  // per input, for --render: the frame as given (a PNG fitted to the model's size)
+  std::vector<std::optional<Framing>> framing;  // per input, where the model normalises: the hand's box in it
   int width = 0, height = 0;
 };
 
@@ -42,20 +47,54 @@ void CheckSize(const std::string& name, int w, int h, int want_w, int want_h) {
          w, h, want_w, want_h);
 }
 
-Inputs ReadInputs(const std::vector<std::string>& paths, int want_w, int want_h) {
-  Inputs in{{}, {}, want_w, want_h};
+// One frame as given: normalised by the model (which finds the hand in a
+// frame of any size) or, for a model without normalisation, fitted.
+void AddFrame(const ModuleBank& bank, const GrayImage& g, const std::string& name, bool render, Inputs* in) {
+  const size_t at = in->pixels.size();
+  in->pixels.resize(at + size_t(in->width) * in->height);
+  in->names.push_back(name);
+  if (bank.normalizer().enabled()) {
+    in->framing.push_back(bank.NormalizeFrame(g.pixels.data(), g.width, g.height, in->pixels.data() + at, name));
+    if (render) {
+      // The frame as given, fitted into the cell, with the box the model used.
+      const Framing& f = *in->framing.back();
+      GrayImage shown = FitImage(g, in->width, in->height, 0);
+      const double s = std::min(double(in->width) / g.width, double(in->height) / g.height);
+      const double ox = (in->width - g.width * s) / 2, oy = (in->height - g.height * s) / 2;
+      const int x0 = std::clamp(int(std::floor(ox + f.box_x * s)), 0, in->width - 1);
+      const int y0 = std::clamp(int(std::floor(oy + f.box_y * s)), 0, in->height - 1);
+      const int x1 = std::clamp(int(std::ceil(ox + (f.box_x + f.box_w) * s)) - 1, 0, in->width - 1);
+      const int y1 = std::clamp(int(std::ceil(oy + (f.box_y + f.box_h) * s)) - 1, 0, in->height - 1);
+      for (int x = x0; x <= x1; ++x) shown.at(x, y0) = shown.at(x, y1) = 255;
+      for (int y = y0; y <= y1; ++y) shown.at(x0, y) = shown.at(x1, y) = 255;
+      in->shown.push_back(std::move(shown));
+    }
+    return;
+  }
+  in->framing.emplace_back();
+  GrayImage fitted = FitImage(g, in->width, in->height, 0);
+  std::copy(fitted.pixels.begin(), fitted.pixels.end(), in->pixels.begin() + long(at));
+  if (render) in->shown.push_back(std::move(fitted));
+}
+
+Inputs ReadInputs(const ModuleBank& bank, const std::vector<std::string>& paths, int want_w, int want_h, bool render) {
+  Inputs in;
+  in.width = want_w;
+  in.height = want_h;
   for (const auto& path : paths) {
     if (IsHdf5(path)) {
       Dataset d = ReadDataset(path);
       CheckSize(path, d.width, d.height, want_w, want_h);
-      for (size_t i = 0; i < d.size(); ++i) in.names.push_back(fmt::format("{}[{}]", path, i));
-      in.pixels.insert(in.pixels.end(), d.images.begin(), d.images.end());
+      for (size_t i = 0; i < d.size(); ++i) {
+        GrayImage g(d.width, d.height);
+        std::copy_n(d.image(i), g.pixels.size(), g.pixels.data());
+        AddFrame(bank, g, fmt::format("{}[{}]", path, i), render, &in);
+      }
     } else {
-      // Any PNG: to 8-bit gray, then fitted to the model's size keeping the
-      // aspect ratio, padded with the renderer's black (util/image.h).
-      const GrayImage g = FitImage(ReadPngGray(path), want_w, want_h, 0);
-      in.names.push_back(path);
-      in.pixels.insert(in.pixels.end(), g.pixels.begin(), g.pixels.end());
+      // Any PNG, to 8-bit gray (util/image.h). A model with normalisation
+      // finds the hand in it whatever its size; otherwise it is fitted to the
+      // model's size keeping the aspect ratio, padded with the renderer's black.
+      AddFrame(bank, ReadPngGray(path), path, render, &in);
     }
   }
   return in;
@@ -68,9 +107,10 @@ void RunEstimate(const EstimateArgs& a) {
   ModuleBank bank = ModuleBank::Load(a.model);
   const int w = bank.info().value("image_width", 98), h = bank.info().value("image_height", 135);
   if (w * h != bank.pixels()) Fail("model '{}' records {}x{} images but its extractor reads {} pixels", a.model, w, h, bank.pixels());
-  Inputs in = ReadInputs(a.inputs, w, h);
+  Inputs in = ReadInputs(bank, a.inputs, w, h, !a.render.empty());
   EstimateOptions options;
   options.threads = a.threads;
+  options.frames_normalized = true;  // ReadInputs applied the model's normalisation
   if (a.soft > 0) {
     options.soft_combination = true;
     options.temperature = a.soft;
@@ -107,6 +147,7 @@ void RunEstimate(const EstimateArgs& a) {
                           {"selected_elevation", k.elevation_deg},
                           {"angles", jangles},
                           {"errors", errors}};
+    if (in.framing[size_t(i)]) row["frame_box"] = in.framing[size_t(i)]->ToJson();
     if (want_sd) {
       nlohmann::json kernel_sd = nlohmann::json::object(), mixture_sd = nlohmann::json::object();
       for (int j = 0; j < kNumAngles; ++j) {
@@ -143,8 +184,7 @@ void RunEstimate(const EstimateArgs& a) {
     for (int i = 0; i < e.size(); ++i) {
       const ModuleKey& k = bank.modules()[e.selected[i]].key;
       SheetCell c;
-      c.input = GrayImage(w, h);
-      std::copy_n(in.pixels.data() + size_t(i) * w * h, size_t(w) * h, c.input.pixels.data());
+      c.input = std::move(in.shown[size_t(i)]);
       c.estimate = e.angles.row(i).transpose().cast<double>();
       c.view = {k.azimuth_deg, k.elevation_deg};
       c.caption = fmt::format("{} {:g}", k.grasp_class, k.azimuth_deg);
@@ -162,7 +202,8 @@ void AddEstimateCommand(CLI::App& app) {
   auto a = std::make_shared<EstimateArgs>();
   CLI::App* cmd = app.add_subcommand(
       "estimate", "Estimate the 16 joint angles, the grasp class and the viewpoint of gray images\n"
-                  "(PNG files of the training size, or HDF5 data sets: every frame).");
+                  "(PNG files, or HDF5 data sets of the training size: every frame). A model trained with\n"
+                  "image normalisation finds the hand in a PNG of any size (--json: its frame_box).");
   cmd->add_option("model", a->model, "Model file from 'grasptune train'")->required();
   cmd->add_option("inputs", a->inputs, "PNG images or .h5 data sets")->required();
   cmd->add_option("--csv", a->csv, "Write one row per image: selected class, view, error, angles");

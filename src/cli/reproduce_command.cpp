@@ -19,6 +19,7 @@
 #include "features/projection_kernel_choice.h"
 #include "cli/cli.h"
 #include "cli/reproduce_report.h"
+#include "cli/reproduce_robust.h"
 #include "dataset/dataset_presets.h"
 #include "dataset/generator.h"
 #include "experiments/baseline.h"
@@ -44,7 +45,7 @@ struct ReproduceArgs {
   uint64_t seed = 1;
   int threads = 0, repeats = 5, actions = 0, frames = 0, components = 30;
   std::string features = "pca", grasp_table;
-  bool quick = false, quiet = false, fresh = false;
+  bool quick = false, quiet = false, fresh = false, robust = true;
 };
 
 // A named data set from the cache, keyed by a hash of its options, or
@@ -197,11 +198,13 @@ void RunReproduce(const ReproduceArgs& a) {
                                             a.repeats);
         std::vector<std::optional<MethodRun>> got(options.methods.size());
         std::vector<std::filesystem::path> cached(options.methods.size());
-        ProtocolOptions missing = options;
+        ProtocolOptions here = options;
+        here.robust = a.robust && RobustApplies(d.name, spec.name);
+        ProtocolOptions missing = here;
         missing.methods.clear();
         for (size_t m = 0; m < options.methods.size(); ++m) {
           const RunKey key{d.name, dataset_key, spec, options.methods[m], r, CodeIdentity()};
-          cached[m] = runs_dir / RunCacheFileName(key, options);
+          cached[m] = runs_dir / RunCacheFileName(key, here);
           std::string why;
           if (!a.fresh) got[m] = LoadCachedRun(cached[m], &why);
           if (got[m] && (!(got[m]->method == options.methods[m]) || got[m]->repeat != r)) {
@@ -282,6 +285,15 @@ void RunReproduce(const ReproduceArgs& a) {
                           {"rows", rows},                      {"selects", rr.run.selects},
                           {"notes", rr.run.notes},             {"seconds", rr.run.seconds}};
       if (rr.run.selects) j["confusion"] = ConfusionToJson(rr.run.confusion);
+      if (!rr.run.perturbed.empty()) {
+        nlohmann::json perturbed = nlohmann::json::array();
+        for (const auto& p : rr.run.perturbed) {
+          nlohmann::json prow = nlohmann::json::array();
+          for (const auto& g : p.groups) prow.push_back(RowJson(g));
+          perturbed.push_back({{"perturbation", p.perturbation}, {"rows", prow}});
+        }
+        j["perturbed"] = perturbed;
+      }
       runs.push_back(j);
       ptrs.push_back(&rr.run);
     }
@@ -320,7 +332,8 @@ void RunReproduce(const ReproduceArgs& a) {
                       {"repeats", a.repeats},  {"quick", a.quick},       {"split", options.split.ToString()},
                       {"features", options.features}, {"components", options.components},
                       {"kernel", ProjectionKernelName()},
-                      {"datasets", jd},        {"experiments", je},      {"paper_departures", departures}};
+                      {"datasets", jd},        {"experiments", je},      {"paper_departures", departures},
+                      {"robust", RobustJson(entries)}};
   WriteFileAtomic(std::filesystem::path(a.out) / "results.json", DumpJson(j, 1) + "\n");
   written.push_back("results.json");
   std::printf("\nreproduce: wrote %s and %zu predictions files into %s\n", fmt::format("{}", fmt::join(written, ", ")).c_str(),
@@ -365,6 +378,8 @@ void AddReproduceCommand(CLI::App& app) {
                   "JSON grasp table (README, \"Grasp tables\") whose classes replace the built-in ones of the "
                   "same name (the data sets' PG and WH) or add to them");
   cmd->add_flag("--quick", a->quick, "One grid point per network and short training (a smoke test, not the paper)");
+  cmd->add_flag("!--no-robust", a->robust,
+                "Skip ROBUST (DA-TEST and DV-TEST-1 of `paper` with perturbed test frames, every method)");
   cmd->add_flag("--fresh", a->fresh,
                 "Recompute every run even where --cache holds it finished (data sets are still reused)");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress lines");

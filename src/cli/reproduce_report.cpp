@@ -9,6 +9,7 @@
 #include "features/projection_kernel_choice.h"
 #include "cli/contact_sheet.h"
 #include "cli/report_pictures.h"
+#include "cli/reproduce_robust.h"
 #include "experiments/paper_results.h"
 #include "experiments/presets.h"
 #include "util/atomic_file.h"
@@ -289,6 +290,7 @@ std::vector<std::string> WriteReport(const ReportContext& ctx, const std::vector
       md += "\n</details>\n\n";
     }
   }
+  md += RobustReport(ctx.out, entries, &written);
   WriteFileAtomic(ctx.out / "report.md", md);
   written.push_back("report.md");
   return written;

@@ -9,6 +9,7 @@
 #include "features/pca.h"
 #include "bank/seeds.h"
 #include "util/error.h"
+#include "util/parallel.h"
 #include "util/json_text.h"
 #include "util/progress.h"
 
@@ -82,16 +83,52 @@ Eigen::MatrixXd AnglesOf(const Dataset& data, const std::vector<size_t>& rows) {
   return t;
 }
 
-// A throw-away bank around the fitted extractor, so that training features
-// come from exactly the code path that estimation uses.
-RowMatrixF FeaturesOf(const ImageProjector& projector, const Dataset& data, const std::vector<size_t>& rows) {
-  std::vector<uint8_t> images = GatherImages(data, rows);
+// The frames a bank's extractor sees: the data set's, or their normalised
+// copies (only the rows that training reads).
+class FrameSource {
+ public:
+  FrameSource(const Dataset& data, const FrameNormalizer& fn, std::vector<size_t> rows, int threads)
+      : data_(data), pixels_(data.pixels_per_image()) {
+    if (!fn.enabled()) return;
+    std::sort(rows.begin(), rows.end());
+    rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+    rows_ = std::move(rows);
+    const std::vector<uint8_t> raw = GatherImages(data, rows_);
+    normalized_.resize(raw.size());
+    const long blocks = long((rows_.size() + 63) / 64);
+    ParallelFor(blocks, threads, [&](long b) {
+      const size_t r0 = size_t(b) * 64, n = std::min<size_t>(64, rows_.size() - r0);
+      for (size_t r = r0; r < r0 + n; ++r)
+        fn.Normalize(raw.data() + r * pixels_, data.width, data.height, normalized_.data() + r * pixels_,
+                     fmt::format("frame {} of the data set", rows_[r]));
+    });
+  }
+  const uint8_t* image(size_t row) const {
+    if (rows_.empty()) return data_.image(row);
+    const auto it = std::lower_bound(rows_.begin(), rows_.end(), row);
+    GT_CHECK(it != rows_.end() && *it == row);
+    return normalized_.data() + size_t(it - rows_.begin()) * pixels_;
+  }
+
+ private:
+  const Dataset& data_;
+  size_t pixels_;
+  std::vector<size_t> rows_;
+  std::vector<uint8_t> normalized_;
+};
+
+// Features through the fitted extractor's projector, so that training
+// features come from exactly the code path that estimation uses.
+RowMatrixF FeaturesOf(const ImageProjector& projector, const FrameSource& frames, size_t pixels,
+                      const std::vector<size_t>& rows) {
+  std::vector<uint8_t> images(rows.size() * pixels);
+  for (size_t r = 0; r < rows.size(); ++r) std::copy_n(frames.image(rows[r]), pixels, images.data() + r * pixels);
   RowMatrixF f(rows.size(), projector.dims());
   std::vector<float> scratch;
   constexpr size_t kChunk = 64;
   for (size_t r = 0; r < rows.size(); r += kChunk) {
     const int n = int(std::min(kChunk, rows.size() - r));
-    projector.Project(images.data() + r * data.pixels_per_image(), n, f.data() + r * f.cols(), scratch);
+    projector.Project(images.data() + r * pixels, n, f.data() + r * f.cols(), scratch);
   }
   return f;
 }
@@ -124,6 +161,16 @@ PreparedFeatures PrepareFeatures(const Dataset& data, const std::string& source,
       parts.push_back(std::move(p));
     }
 
+  // Normalisation: fitted on the training images of every module.
+  if (spec.train.normalization.enabled) {
+    const std::vector<uint8_t> images = GatherImages(data, fe_rows);
+    out.normalizer = FrameNormalizer::Fit(spec.train.normalization, images.data(), fe_rows.size(), data.width,
+                                          data.height, spec.train.threads);
+  }
+  std::vector<size_t> all_rows = fe_rows;
+  for (const auto& p : parts) all_rows.insert(all_rows.end(), p.val.begin(), p.val.end());
+  const FrameSource frames(data, out.normalizer, std::move(all_rows), spec.train.threads);
+
   // FE: fitted on the training images of every module, pixels scaled to [0, 1].
   std::shared_ptr<FeatureExtractor> fe =
       MakeFeatureExtractor({spec.features, spec.components, data.height, data.width});
@@ -131,7 +178,7 @@ PreparedFeatures PrepareFeatures(const Dataset& data, const std::string& source,
     const size_t pix = data.pixels_per_image();
     RowMatrixXf images(fe_rows.size(), pix);
     for (size_t r = 0; r < fe_rows.size(); ++r) {
-      const uint8_t* src = data.image(fe_rows[r]);
+      const uint8_t* src = frames.image(fe_rows[r]);
       for (size_t k = 0; k < pix; ++k) images(r, k) = src[k] * (1.0f / 255.0f);
     }
     std::mt19937_64 rng(DeriveSeed(spec.seed, "pca"));
@@ -145,9 +192,9 @@ PreparedFeatures PrepareFeatures(const Dataset& data, const std::string& source,
   for (const auto& p : parts) {
     ModuleData d;
     d.key = p.key;
-    d.x_train = FeaturesOf(projector, data, p.train).cast<double>();
+    d.x_train = FeaturesOf(projector, frames, data.pixels_per_image(), p.train).cast<double>();
     d.t_train = AnglesOf(data, p.train);
-    d.x_val = FeaturesOf(projector, data, p.val).cast<double>();
+    d.x_val = FeaturesOf(projector, frames, data.pixels_per_image(), p.val).cast<double>();
     d.t_val = AnglesOf(data, p.val);
     out.modules.push_back(std::move(d));
     out.train_rows.push_back(p.train);
@@ -185,7 +232,10 @@ ModuleBank TrainBank(const Dataset& data, const std::string& source, const BankS
                                       {"seed", data.seed},
                                       {"version", data.version},
                                       {"generator_options", dataset_options}}}};
-  ModuleBank bank(CloneFeatureExtractor(*prepared.extractor), std::move(modules), std::move(info));
+  if (prepared.normalizer.enabled() != train.normalization.enabled)
+    Fail("train: the prepared features were {}normalised, the training options say otherwise",
+         prepared.normalizer.enabled() ? "" : "not ");
+  ModuleBank bank(CloneFeatureExtractor(*prepared.extractor), std::move(modules), std::move(info), prepared.normalizer);
   if (summary) {
     summary->fe_images = prepared.fe_images;
     summary->fe_seconds = prepared.fe_seconds;

@@ -48,13 +48,17 @@ ModuleBank BuildBank(const Dataset& data, const std::string& source, const BankS
 struct PreparedFeatures {
   ActionSplit split;
   std::shared_ptr<const FeatureExtractor> extractor;
+  // Fitted on the training frames when spec.train.normalization is enabled;
+  // every frame went through it before the extractor.
+  FrameNormalizer normalizer;
   std::vector<ModuleData> modules;  // per (class, view) of the spec, classes outer
   std::vector<std::vector<size_t>> train_rows, validation_rows;  // data set rows of each module's frames
   int fe_images = 0;
   double fe_seconds = 0;
 };
-// Split, the feature extractor (spec.features, PCA by default) fitted on the training images of every module, features of every
-// module's training and validation frames.
+// Split, the image normalisation (when spec.train enables it) and the feature
+// extractor (spec.features, PCA by default) fitted on the training images of
+// every module, features of every module's training and validation frames.
 PreparedFeatures PrepareFeatures(const Dataset& data, const std::string& source, const BankSpec& spec);
 // Trains the modules on `prepared` with spec.train (seed spec.seed); the bank
 // gets its own copy of the feature extractor.

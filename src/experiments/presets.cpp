@@ -34,6 +34,11 @@ const std::vector<PaperDeparture>& PaperDepartures() {
        }},
       {"mdn-sigma-floor", "kernel widths floored at 0.3 (standardised target units)",
        "no floor beyond numerical safety (1e-3)", [](BankTrainOptions& o) { o.mdn.sigma_floor = plain.sigma_floor; }},
+      {"frame-normalisation",
+       "every frame (training and estimation) brought to a canonical framing and intensity before features: the "
+       "hand's largest bright region against the border's background level gives the centre and scale "
+       "(resampled bilinearly) and its gray levels are matched by rank onto canonical quantiles",
+       "raw frames", [](BankTrainOptions& o) { o.normalization.enabled = false; }},
   };
   return list;
 }

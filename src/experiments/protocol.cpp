@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include "bank/seeds.h"
 #include "experiments/baseline.h"
+#include "experiments/perturbation.h"
 #include "experiments/presets.h"
 #include "util/error.h"
 #include "util/progress.h"
@@ -149,11 +151,14 @@ std::vector<MethodRun> RunRepeat(const Dataset& data, const std::string& source,
   std::map<std::string, ModuleBank> banks;
   std::map<std::string, double> bank_seconds;
   std::map<std::string, std::vector<std::string>> bank_reports;
+  std::optional<PreparedFeatures> raw_prep;  // for presets that train on raw frames, when `best` normalises
   for (const auto& p : presets) {
     BankSpec bp = b;
     bp.train = options.TrainOptions(p);
     BuildSummary s;
-    banks.emplace(p, TrainBank(data, source, bp, prep, &s));
+    const bool other = bp.train.normalization.enabled != b.train.normalization.enabled;
+    if (other && !raw_prep) raw_prep = PrepareFeatures(data, source, bp);
+    banks.emplace(p, TrainBank(data, source, bp, other ? *raw_prep : prep, &s));
     bank_seconds[p] = s.seconds;
     bank_reports[p] = s.train.module_reports;
     say(fmt::format("action-tuned bank ({}) trained in {:.1f} s", p, s.seconds));
@@ -195,6 +200,7 @@ std::vector<MethodRun> RunRepeat(const Dataset& data, const std::string& source,
   if (banks.count("best")) fit.bank = &banks.at("best");
 
   std::vector<MethodRun> runs;
+  std::vector<std::unique_ptr<Baseline>> fitted(options.methods.size());  // kept for ROBUST
   for (const auto& m : options.methods) {
     Stopwatch clock;
     if (m.method == "action-tuned") {
@@ -210,9 +216,36 @@ std::vector<MethodRun> RunRepeat(const Dataset& data, const std::string& source,
       runs.push_back(MakeRun(m, repeat, seed, prep.split, data, test_rows, out.angles, out.selected, best));
       runs.back().notes = {method->Describe()};
       runs.back().seconds = clock.Seconds();
+      fitted[runs.size() - 1] = std::move(method);
     }
     say(fmt::format("{} in {:.1f} s", m.Label(), runs.back().seconds));
   }
+  if (!options.robust) return runs;
+
+  // ROBUST: the same test frames perturbed, estimated by what was fitted above.
+  Stopwatch robust_clock;
+  for (const Perturbation& p : RobustPerturbations()) {
+    std::vector<uint8_t> perturbed = images;
+    ApplyPerturbation(p, perturbed.data(), test_rows.size(), data.width, data.height, seed, options.threads);
+    const Estimates best_p = best.Estimate(perturbed.data(), test_rows.size(), eo);
+    BaselineTestData test_p = test;
+    test_p.x = best_p.features.cast<double>();
+    for (size_t k = 0; k < options.methods.size(); ++k) {
+      const MethodSpec& m = options.methods[k];
+      MethodRun r;
+      if (m.method == "action-tuned") {
+        const ModuleBank& bank = banks.at(m.preset);
+        const Estimates e = &bank == &best ? best_p : bank.Estimate(perturbed.data(), test_rows.size(), eo);
+        r = MakeRun(m, repeat, seed, prep.split, data, test_rows, e.angles.cast<double>(), e.selected, bank);
+      } else {
+        const BaselineOutput out = fitted[k]->Predict(test_p);
+        r = MakeRun(m, repeat, seed, prep.split, data, test_rows, out.angles, out.selected, best);
+      }
+      runs[k].perturbed.push_back({p.name, std::move(r.groups)});
+    }
+  }
+  say(fmt::format("ROBUST: {} perturbations of {} test frames in {:.1f} s", RobustPerturbations().size(),
+                  test_rows.size(), robust_clock.Seconds()));
   return runs;
 }
 

@@ -40,6 +40,9 @@ struct ProtocolOptions {
   // tests, not the paper).
   bool quick = false;
   int threads = 0;
+  // ROBUST: every method also estimates the test frames under each of
+  // RobustPerturbations() (experiments/perturbation.h), reusing what it fitted.
+  bool robust = false;
   std::vector<MethodSpec> methods = DefaultMethods();
   bool IsValid(std::string* error) const;
   BankTrainOptions TrainOptions(const std::string& preset) const;  // preset + quick + threads
@@ -47,6 +50,12 @@ struct ProtocolOptions {
 
 // Seed of repeat r: the split, the PCA and every training job derive from it.
 uint64_t RepeatSeed(uint64_t seed, int repeat);
+
+// One perturbation's metrics of a run (ROBUST).
+struct PerturbedRun {
+  std::string perturbation;           // Perturbation::name
+  std::vector<GroupMetrics> groups;   // as MethodRun::groups, on the perturbed test frames
+};
 
 struct MethodRun {
   MethodSpec method;
@@ -59,6 +68,7 @@ struct MethodRun {
   bool selects = false;                 // the method picks a module per frame
   ConfusionMatrix confusion;            // where it selects
   std::vector<std::string> notes;       // what was chosen (module reports, lambda, k, ...)
+  std::vector<PerturbedRun> perturbed;  // with ProtocolOptions::robust, in RobustPerturbations() order
   double seconds = 0;                   // fitting and predicting this method
 };
 

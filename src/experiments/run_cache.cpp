@@ -16,7 +16,7 @@ namespace grasptune {
 namespace {
 
 constexpr const char* kRunKind = "reproduce-run";
-constexpr int64_t kRunFormat = 1;
+constexpr int64_t kRunFormat = 2;  // 2: ROBUST's perturbed metrics
 
 void StrList(ArchiveWriter& w, const std::string& key, const std::vector<std::string>& v) {
   w.U64(key + ".count", v.size());
@@ -27,6 +27,43 @@ std::vector<std::string> StrList(ArchiveReader& r, const std::string& key) {
   std::vector<std::string> v;
   for (uint64_t i = 0; i < n; ++i) v.push_back(r.Str(key));  // a false count fails at the first missing key
   return v;
+}
+
+void WriteGroups(ArchiveWriter& w, const std::string& prefix, const std::vector<GroupMetrics>& groups) {
+  w.U64(prefix + "groups", groups.size());
+  for (const GroupMetrics& g : groups) {
+    w.Str(prefix + "group.class", g.grasp_class);
+    w.F64(prefix + "group.view", g.view);
+    w.I64(prefix + "group.frames", g.frames);
+    w.F64(prefix + "group.rms", g.rms);
+    w.F64(prefix + "group.enorm_mean", g.enorm_mean);
+    w.F64(prefix + "group.enorm_std", g.enorm_std);
+    w.I64(prefix + "group.has_esel", g.esel_pct ? 1 : 0);
+    w.F64(prefix + "group.esel_pct", g.esel_pct.value_or(0.0));
+    w.VectorD(prefix + "group.joint_rmse", g.joint_rmse);
+  }
+}
+
+std::vector<GroupMetrics> ReadGroups(ArchiveReader& r, const std::string& prefix, const std::string& source) {
+  std::vector<GroupMetrics> out;
+  const uint64_t groups = r.U64(prefix + "groups");
+  for (uint64_t i = 0; i < groups; ++i) {
+    GroupMetrics g;
+    g.grasp_class = r.Str(prefix + "group.class");
+    g.view = r.F64(prefix + "group.view");
+    g.frames = int(r.I64(prefix + "group.frames"));
+    g.rms = r.F64(prefix + "group.rms");
+    g.enorm_mean = r.F64(prefix + "group.enorm_mean");
+    g.enorm_std = r.F64(prefix + "group.enorm_std");
+    const bool has_esel = r.I64(prefix + "group.has_esel") != 0;
+    const double esel = r.F64(prefix + "group.esel_pct");
+    if (has_esel) g.esel_pct = esel;
+    const Eigen::VectorXd joint = r.VectorD(prefix + "group.joint_rmse");
+    if (joint.size() != kNumAngles) Fail("{}: a group's joint errors have {} entries", source, joint.size());
+    g.joint_rmse = joint;
+    out.push_back(std::move(g));
+  }
+  return out;
 }
 
 }  // namespace
@@ -50,7 +87,8 @@ std::string RunKeyJson(const RunKey& k, const ProtocolOptions& o) {
       {"split", o.split.ToString()},
       {"quick", o.quick},
       {"features", o.features},
-      {"components", o.components}};
+      {"components", o.components},
+      {"robust", o.robust}};
   return DumpJson(j);
 }
 
@@ -106,17 +144,11 @@ std::string SerializeRun(const MethodRun& run) {
   StrList(w, "predictions.true_class", true_class);
   StrList(w, "predictions.selected_class", selected_class);
 
-  w.U64("groups", run.groups.size());
-  for (const GroupMetrics& g : run.groups) {
-    w.Str("group.class", g.grasp_class);
-    w.F64("group.view", g.view);
-    w.I64("group.frames", g.frames);
-    w.F64("group.rms", g.rms);
-    w.F64("group.enorm_mean", g.enorm_mean);
-    w.F64("group.enorm_std", g.enorm_std);
-    w.I64("group.has_esel", g.esel_pct ? 1 : 0);
-    w.F64("group.esel_pct", g.esel_pct.value_or(0.0));
-    w.VectorD("group.joint_rmse", g.joint_rmse);
+  WriteGroups(w, "", run.groups);
+  w.U64("perturbed", run.perturbed.size());
+  for (const PerturbedRun& p : run.perturbed) {
+    w.Str("perturbed.name", p.perturbation);
+    WriteGroups(w, "perturbed.", p.groups);
   }
 
   w.U64("confusion.rows", run.confusion.counts.size());
@@ -172,22 +204,13 @@ MethodRun DeserializeRun(const std::string& bytes, const std::string& source) {
     run.predictions.push_back(std::move(p));
   }
 
-  const uint64_t groups = r.U64("groups");
-  for (uint64_t i = 0; i < groups; ++i) {
-    GroupMetrics g;
-    g.grasp_class = r.Str("group.class");
-    g.view = r.F64("group.view");
-    g.frames = int(r.I64("group.frames"));
-    g.rms = r.F64("group.rms");
-    g.enorm_mean = r.F64("group.enorm_mean");
-    g.enorm_std = r.F64("group.enorm_std");
-    const bool has_esel = r.I64("group.has_esel") != 0;
-    const double esel = r.F64("group.esel_pct");
-    if (has_esel) g.esel_pct = esel;
-    const Eigen::VectorXd joint = r.VectorD("group.joint_rmse");
-    if (joint.size() != kNumAngles) Fail("{}: a group's joint errors have {} entries", source, joint.size());
-    g.joint_rmse = joint;
-    run.groups.push_back(std::move(g));
+  run.groups = ReadGroups(r, "", source);
+  const uint64_t perturbed = r.U64("perturbed");
+  for (uint64_t i = 0; i < perturbed; ++i) {
+    PerturbedRun p;
+    p.perturbation = r.Str("perturbed.name");
+    p.groups = ReadGroups(r, "perturbed.", source);
+    run.perturbed.push_back(std::move(p));
   }
 
   const uint64_t rows = r.U64("confusion.rows");

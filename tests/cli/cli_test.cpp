@@ -149,8 +149,11 @@ TEST(EstimateCommand, TrainEstimateAnyPngAndWrongDataSetSize) {
                      "--actions", "3", "--frames", "8", "--size", "24x33", "--supersample", "1",
                      "-q"}),
             0);
+  // Raw frames: a PNG of another size is fitted to the model's (with the
+  // image normalisation of preset best it is measured instead; large_frame_test.py).
   ASSERT_EQ(RunArgs({"train", data.string(), "--classes", "PG,WH", "--views=0", "--split",
-                     "1/1/1", "--components", "5", "--quick", "-q", "-o", model.string()}),
+                     "1/1/1", "--components", "5", "--quick", "--preset", "no-frame-normalisation", "-q", "-o",
+                     model.string()}),
             0);
   const Dataset d = ReadDataset(data);
   GrayImage frame(d.width, d.height);

@@ -56,8 +56,9 @@ check(rc == 0 and os.path.exists(data), f"generate --grasp-table --classes PG,TP
 rc, out, err = run("generate", "--help")
 check("--grasp-table" in out, "generate --help names --grasp-table")
 
+# Raw frames (no image normalisation), so that any PNG goes into estimate.
 rc, out, err = run("train", data, "--classes", "PG,TP", "--views=0", "--split", "1/1/1", "--components", "5",
-                   "--quick", "-q", "-o", model)
+                   "--quick", "--preset", "no-frame-normalisation", "-q", "-o", model)
 check(rc == 0 and os.path.exists(model), f"train --classes PG,TP without the table: exit {rc} {err.strip()}")
 
 info = path("info.json")

@@ -111,6 +111,79 @@ def check_schema(results, ck):
     return names
 
 
+PERTURBATIONS = ["shift-x-3", "shift-x-6", "shift-y-3", "shift-y-6", "scale-0.9", "scale-0.95", "scale-1.1",
+                 "gain-0.8", "gain-1.2", "gamma-0.7", "gamma-1.5", "background-30", "noise-8", "blur-3x3"]
+ROBUST_SETS = {("DA-TEST", "paper"), ("DV-TEST-1", "paper")}
+
+
+def check_robust(results, entries, ck):
+    """ROBUST (issue 28): where a run has perturbed rows, every run of every
+    entry of DA-TEST and DV-TEST-1 on `paper` has them, for every perturbation,
+    on the run's own test sets; results.json's "robust" section is recomputed
+    from them (means over repeats, ratio and change to the unperturbed means)."""
+    robust = {(r["experiment"], r["dataset"], r["method"], r["preset"]): r for r in results.get("robust", [])}
+    with_perturbed = [k for k, e in entries.items() if any("perturbed" in r for r in e["runs"])]
+    if not with_perturbed:
+        if robust:
+            ck.fail("a 'robust' section but no run has perturbed rows")
+        return
+    for key, e in sorted(entries.items()):
+        where0 = "ROBUST " + " ".join(key)
+        applies = (key[0], key[1]) in ROBUST_SETS
+        if not applies:
+            if any("perturbed" in r for r in e["runs"]) or key in robust:
+                ck.fail(f"{where0}: perturbed rows outside DA-TEST and DV-TEST-1 of paper")
+            continue
+        if key not in robust:
+            ck.fail(f"{where0}: no 'robust' entry")
+            continue
+        per = {}  # (perturbation, class, view) -> rows over runs
+        for run in e["runs"]:
+            got = [p.get("perturbation") for p in run.get("perturbed", [])]
+            if got != PERTURBATIONS:
+                ck.fail(f"{where0} repeat {run['repeat']}: perturbations {got}")
+                continue
+            base = {(r["class"], float(r["view"])): r for r in run["rows"]}
+            for p in run["perturbed"]:
+                if {(r["class"], float(r["view"])) for r in p["rows"]} != set(base):
+                    ck.fail(f"{where0} repeat {run['repeat']} {p['perturbation']}: other test sets than the run's")
+                for r in p["rows"]:
+                    g = (r["class"], float(r["view"]))
+                    if g in base and r["frames"] != base[g]["frames"]:
+                        ck.fail(f"{where0} {p['perturbation']} {g}: {r['frames']} frames, unperturbed {base[g]['frames']}")
+                    if (r["esel_pct"] is None) != (base.get(g, {}).get("esel_pct") is None):
+                        ck.fail(f"{where0} {p['perturbation']} {g}: E_SEL present in one of perturbed and unperturbed")
+                    per.setdefault((p["perturbation"], g), []).append(r)
+        unperturbed = {}
+        for r in e["runs"]:
+            for row in r["rows"]:
+                unperturbed.setdefault((row["class"], float(row["view"])), []).append(row)
+        rj = robust[key]
+        if [p["perturbation"] for p in rj["perturbations"]] != PERTURBATIONS:
+            ck.fail(f"{where0}: robust section perturbations {[p['perturbation'] for p in rj['perturbations']]}")
+            continue
+        for p in rj["perturbations"]:
+            for row in p["rows"]:
+                g = (row["class"], float(row["view"]))
+                rows, base = per.get((p["perturbation"], g), []), unperturbed.get(g, [])
+                if len(rows) != len(e["runs"]) or len(base) != len(e["runs"]):
+                    ck.fail(f"{where0} {p['perturbation']} {g}: mean over {len(rows)} of {len(e['runs'])} runs")
+                    continue
+                m = mean_sd([r["rms"] for r in rows])[0]
+                b = mean_sd([r["rms"] for r in base])[0]
+                where = f"{where0} {p['perturbation']} {g}"
+                ck.close(where, "rms_mean", row["rms_mean"], m)
+                ck.close(where, "rms_ratio", row["rms_ratio"], m / b if b > 0 else None)
+                if rows[0]["esel_pct"] is None:
+                    if row["esel_pct_mean"] is not None:
+                        ck.fail(f"{where}: E_SEL where the runs have none")
+                else:
+                    em = mean_sd([r["esel_pct"] for r in rows])[0]
+                    eb = mean_sd([r["esel_pct"] for r in base])[0]
+                    ck.close(where, "esel_pct_mean", row["esel_pct_mean"], em)
+                    ck.close(where, "esel_pct_change", row["esel_pct_change"], em - eb)
+
+
 def main(argv):
     args = [a for a in argv if not a.startswith("--")]
     allow_subset = "--allow-subset" in argv
@@ -220,6 +293,7 @@ def main(argv):
                 ck.close(f"{where0} summary {g}", "esel_pct_sd", s["esel_pct_sd"], sd)
             if "paper" not in s:
                 ck.fail(f"{where0} summary {g}: no 'paper' key")
+    check_robust(results, entries, ck)
     print(f"check_results: {len(entries)} entries, {sum(len(e['runs']) for e in entries.values())} runs:",
           "OK" if ck.bad == 0 else f"{ck.bad} problems")
     return 1 if ck.bad else 0
