@@ -199,7 +199,10 @@ void RunReproduce(const ReproduceArgs& a) {
         std::vector<std::optional<MethodRun>> got(options.methods.size());
         std::vector<std::filesystem::path> cached(options.methods.size());
         ProtocolOptions here = options;
-        here.robust = a.robust && RobustApplies(d.name, spec.name);
+        // ROBUST on the first repeat only (its perturbed test frames are
+        // compared with the same repeat's, so one split suffices): keeps
+        // `make reproduce` within its time.
+        here.robust = a.robust && r == 0 && RobustApplies(d.name, spec.name);
         ProtocolOptions missing = here;
         missing.methods.clear();
         for (size_t m = 0; m < options.methods.size(); ++m) {

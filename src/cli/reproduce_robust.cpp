@@ -12,16 +12,16 @@
 namespace grasptune {
 namespace {
 
-bool HasPerturbed(const ReproduceEntry& e) {
-  return !e.runs.empty() && std::all_of(e.runs.begin(), e.runs.end(), [](const ReproduceRun& r) {
-    return r.run.perturbed.size() == RobustPerturbations().size();
-  });
-}
+bool Perturbed(const ReproduceRun& r) { return r.run.perturbed.size() == RobustPerturbations().size(); }
 
-// The entry's runs with the groups of perturbation k (k < 0: unperturbed), summarised.
+bool HasPerturbed(const ReproduceEntry& e) { return std::any_of(e.runs.begin(), e.runs.end(), Perturbed); }
+
+// The entry's runs that have perturbed metrics, with the groups of
+// perturbation k (k < 0: unperturbed), summarised.
 std::vector<SummaryRow> SummaryOf(const ReproduceEntry& e, int k) {
   std::vector<MethodRun> runs;
   for (const auto& r : e.runs) {
+    if (!Perturbed(r)) continue;
     MethodRun m;
     m.groups = k < 0 ? r.run.groups : r.run.perturbed[size_t(k)].groups;
     runs.push_back(std::move(m));
@@ -72,8 +72,12 @@ nlohmann::json RobustJson(const std::vector<ReproduceEntry>& entries) {
       }
       perturbations.push_back({{"perturbation", RobustPerturbations()[k].name}, {"rows", jr}});
     }
+    nlohmann::json repeats = nlohmann::json::array();
+    for (const auto& r : e.runs)
+      if (Perturbed(r)) repeats.push_back(r.run.repeat);
     out.push_back({{"dataset", e.dataset},
                    {"experiment", e.spec.name},
+                   {"repeats", repeats},
                    {"method", e.method.method},
                    {"preset", e.method.preset},
                    {"unperturbed", unperturbed},
@@ -92,11 +96,11 @@ std::string RobustReport(const std::filesystem::path& out, const std::vector<Rep
   const auto& perturbations = RobustPerturbations();
   std::string md =
       "# ROBUST: test frames perturbed as a camera would\n\n"
-      "The test frames of every repeat, shifted (black comes in), scaled about the frame centre (bilinear), with "
+      "The test frames of repeat 0, shifted (black comes in), scaled about the frame centre (bilinear), with "
       "another gain or gamma on gray levels v/255, the background level 0 lifted to 30, Gaussian noise (SD 8 "
       "levels) or a 3x3 box blur, estimated by the methods fitted on the unperturbed training frames (nothing is "
-      "retrained). Per method: RMS (mean over the experiment's test sets of the mean over repeats) per "
-      "perturbation. For action-tuned (best), the worst test set's RMS ratio to its unperturbed RMS and the worst "
+      "retrained). Per method: RMS (mean over the experiment's test sets) per "
+      "perturbation, beside the same repeat's unperturbed figures. For action-tuned (best), the worst test set's RMS ratio to its unperturbed RMS and the worst "
       "rise of E_SEL in points (issue 28's acceptance: at most 1.2x and 3 points).\n\n";
   for (const auto& [dataset, experiment] : sets) {
     std::vector<const ReproduceEntry*> shown;

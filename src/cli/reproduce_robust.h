@@ -16,9 +16,9 @@ namespace grasptune {
 // DV-TEST-1 of the data set `paper`.
 bool RobustApplies(const std::string& dataset, const std::string& experiment);
 
-// Per entry with perturbed runs: per perturbation and test set the mean over
-// repeats of RMS and E_SEL, and their ratio / difference to the unperturbed
-// means of the same entry.
+// Per entry with perturbed runs (reproduce perturbs repeat 0 only): per
+// perturbation and test set the mean over those runs of RMS and E_SEL, and
+// their ratio / difference to the unperturbed means of the same runs.
 nlohmann::json RobustJson(const std::vector<ReproduceEntry>& entries);
 
 // report.md's ROBUST section (empty when no entry has perturbed runs); writes

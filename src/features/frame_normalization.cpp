@@ -42,38 +42,44 @@ Measured Measure(const uint8_t* image, int width, int height, const FrameNormali
   const int noise = int(std::ceil(o.noise_factor * 1.4826 * mad));
   f.threshold = std::min(255, f.background + std::max(o.min_contrast, noise));
 
-  // 8-connected regions of foreground pixels, labelled in raster order.
+  // 8-connected regions of foreground pixels, labelled in raster order, with
+  // their moments and boxes gathered on the way.
   const size_t pixels = size_t(width) * height;
   std::vector<int> label(pixels, -1), stack;
   struct Region {
     long area = 0;
-    size_t seed = 0;
+    double sx = 0, sy = 0, sxx = 0, syy = 0;
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   };
   std::vector<Region> regions;
-  for (size_t start = 0; start < pixels; ++start) {
-    if (image[start] <= f.threshold || label[start] >= 0) continue;
-    const int id = int(regions.size());
-    Region r;
-    r.seed = start;
-    label[start] = id;
-    stack.assign(1, int(start));
-    while (!stack.empty()) {
-      const int p = stack.back();
-      stack.pop_back();
-      ++r.area;
-      const int px = p % width, py = p / width;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int qx = px + dx, qy = py + dy;
-          if (qx < 0 || qy < 0 || qx >= width || qy >= height) continue;
-          const size_t q = size_t(qy) * width + qx;
-          if (label[q] >= 0 || image[q] <= f.threshold) continue;
-          label[q] = id;
-          stack.push_back(int(q));
-        }
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const size_t start = size_t(y) * width + x;
+      if (image[start] <= f.threshold || label[start] >= 0) continue;
+      const int id = int(regions.size());
+      Region r;
+      r.x0 = r.x1 = x, r.y0 = r.y1 = y;
+      label[start] = id;
+      stack.assign(1, int(start));
+      while (!stack.empty()) {
+        const int p = stack.back();
+        stack.pop_back();
+        const int px = p % width, py = p / width;
+        ++r.area;
+        r.sx += px, r.sy += py, r.sxx += double(px) * px, r.syy += double(py) * py;
+        r.x0 = std::min(r.x0, px), r.x1 = std::max(r.x1, px), r.y0 = std::min(r.y0, py), r.y1 = std::max(r.y1, py);
+        const int ylo = std::max(py - 1, 0), yhi = std::min(py + 1, height - 1);
+        const int xlo = std::max(px - 1, 0), xhi = std::min(px + 1, width - 1);
+        for (int qy = ylo; qy <= yhi; ++qy)
+          for (int qx = xlo; qx <= xhi; ++qx) {
+            const size_t q = size_t(qy) * width + qx;
+            if (label[q] >= 0 || image[q] <= f.threshold) continue;
+            label[q] = id;
+            stack.push_back(int(q));
+          }
+      }
+      regions.push_back(r);
     }
-    regions.push_back(r);
-  }
   int best = -1;
   long second = 0;
   for (int i = 0; i < int(regions.size()); ++i) {
@@ -89,35 +95,26 @@ Measured Measure(const uint8_t* image, int width, int height, const FrameNormali
     Fail("{}: no hand found: no region of at least {} pixels brighter than gray level {} (background {}; largest "
          "region {} pixels)",
          name, o.min_area, f.threshold, f.background, best < 0 ? 0L : regions[size_t(best)].area);
-  const long area = regions[size_t(best)].area;
-  if (double(second) >= o.ambiguity_ratio * double(area))
+  const Region& h = regions[size_t(best)];
+  if (double(second) >= o.ambiguity_ratio * double(h.area))
     Fail("{}: several hands: a second bright region of {} pixels beside the largest of {} (threshold {}); crop "
          "the frame to one hand",
-         name, second, area, f.threshold);
+         name, second, h.area, f.threshold);
 
-  // Moments and box of the hand region, and its histogram.
-  double sx = 0, sy = 0;
-  int x0 = width, y0 = height, x1 = -1, y1 = -1;
-  for (size_t p = regions[size_t(best)].seed; p < pixels; ++p) {
-    if (label[p] != best) continue;
-    const int x = int(p % size_t(width)), y = int(p / size_t(width));
-    sx += x + 0.5;
-    sy += y + 0.5;
-    x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
-    ++m.hist[image[p]];
-  }
-  f.area = int(area);
-  f.centre_x = sx / double(area);
-  f.centre_y = sy / double(area);
-  double q = 0;
-  for (size_t p = regions[size_t(best)].seed; p < pixels; ++p) {
-    if (label[p] != best) continue;
-    const double dx = double(p % size_t(width)) + 0.5 - f.centre_x, dy = double(p / size_t(width)) + 0.5 - f.centre_y;
-    q += dx * dx + dy * dy;
-  }
-  f.scale = std::sqrt(q / double(area));
-  if (!(f.scale > 0)) f.scale = 0.5;  // a one-pixel-wide region; min_area >= 1 keeps it defined
-  f.box_x = x0, f.box_y = y0, f.box_w = x1 - x0 + 1, f.box_h = y1 - y0 + 1;
+  // Centroid (pixel centres at +0.5), radius of gyration, box, histogram.
+  const double n = double(h.area);
+  const double mx = h.sx / n, my = h.sy / n;
+  f.area = int(h.area);
+  f.centre_x = mx + 0.5;
+  f.centre_y = my + 0.5;
+  f.scale = std::sqrt(std::max(0.0, (h.sxx / n - mx * mx) + (h.syy / n - my * my)));
+  if (!(f.scale > 0.5)) f.scale = 0.5;  // a one-pixel region; min_area >= 1 keeps it defined
+  f.box_x = h.x0, f.box_y = h.y0, f.box_w = h.x1 - h.x0 + 1, f.box_h = h.y1 - h.y0 + 1;
+  for (int y = h.y0; y <= h.y1; ++y)
+    for (int x = h.x0; x <= h.x1; ++x) {
+      const size_t p = size_t(y) * width + x;
+      if (label[p] == best) ++m.hist[image[p]];
+    }
   return m;
 }
 
@@ -224,27 +221,53 @@ Framing FrameNormalizer::Normalize(const uint8_t* image, int width, int height, 
   for (int v = f.background + 1; v <= f.threshold && v < 256; ++v)
     lut[size_t(v)] = float(floor_level * (v - f.background) / double(f.threshold + 1 - f.background));
 
-  // Source pixels per output pixel, and the samples per output pixel when shrinking.
+  // Source pixels per output pixel, and the samples per output pixel when it
+  // shrinks by more than a quarter (bilinear alone would skip source pixels).
   const double zoom = f.scale / scale_;
-  const int k = std::clamp(int(std::ceil(zoom - 1e-9)), 1, 8);
-  auto value = [&](int x, int y) -> float {
-    if (x < 0 || y < 0 || x >= width || y >= height) return 0.0f;
-    return lut[image[size_t(y) * width + x]];
+  const int k = zoom <= 1.25 ? 1 : std::min(8, int(std::ceil(zoom)));
+  // The mapped source, padded by a zero border, so that every bilinear tap
+  // lands inside it: a tap outside the source reads the border (background).
+  const int pw = width + 2;
+  std::vector<float> padded(size_t(pw) * (height + 2), 0.0f);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) padded[size_t(y + 1) * pw + x + 1] = lut[image[size_t(y) * width + x]];
+  // The mapping is a scale and shift per axis: taps and weights per sample column and row.
+  struct Tap {
+    int at;      // padded index of the first tap
+    float frac;  // weight of the second
   };
+  auto taps = [&](int out, double centre, double canonical, int size) {
+    std::vector<Tap> t(size_t(out) * k);
+    for (int c = 0; c < out * k; ++c) {
+      const double s = centre + ((c + 0.5) / k - canonical) * zoom - 0.5;
+      const double fl = std::floor(s);
+      if (fl < -1 || fl > size - 1) {
+        t[size_t(c)] = {0, 0.0f};  // both taps outside: the zero border
+      } else {
+        t[size_t(c)] = {int(fl) + 1, float(s - fl)};
+      }
+    }
+    return t;
+  };
+  const std::vector<Tap> tx = taps(width_, f.centre_x, centre_x_, width);
+  const std::vector<Tap> ty = taps(height_, f.centre_y, centre_y_, height);
+  const float norm = 1.0f / float(k * k);
   for (int y = 0; y < height_; ++y)
     for (int x = 0; x < width_; ++x) {
-      double acc = 0;
-      for (int j = 0; j < k; ++j)
+      float acc = 0;
+      for (int j = 0; j < k; ++j) {
+        const Tap& r = ty[size_t(y) * k + j];
+        const float* row0 = padded.data() + size_t(r.at) * pw;
+        const float* row1 = r.at + 1 < height + 2 ? row0 + pw : row0;
         for (int i = 0; i < k; ++i) {
-          const double sx = f.centre_x + (x + (i + 0.5) / k - centre_x_) * zoom - 0.5;
-          const double sy = f.centre_y + (y + (j + 0.5) / k - centre_y_) * zoom - 0.5;
-          const double fx = std::floor(sx), fy = std::floor(sy);
-          const int ix = int(fx), iy = int(fy);
-          const double tx = sx - fx, ty = sy - fy;
-          acc += (1 - ty) * ((1 - tx) * value(ix, iy) + tx * value(ix + 1, iy)) +
-                 ty * ((1 - tx) * value(ix, iy + 1) + tx * value(ix + 1, iy + 1));
+          const Tap& c = tx[size_t(x) * k + i];
+          const int c1 = c.at + 1 < pw ? c.at + 1 : c.at;
+          const float top = row0[c.at] + c.frac * (row0[c1] - row0[c.at]);
+          const float bottom = row1[c.at] + c.frac * (row1[c1] - row1[c.at]);
+          acc += top + r.frac * (bottom - top);
         }
-      out[size_t(y) * width_ + x] = uint8_t(std::clamp(std::lround(acc / (k * k)), 0L, 255L));
+      }
+      out[size_t(y) * width_ + x] = uint8_t(std::clamp(int(std::lround(acc * norm)), 0, 255));
     }
   return f;
 }

@@ -19,8 +19,8 @@
 // own gray levels, by their rank among the hand region's pixels, onto the
 // canonical quantiles (histogram matching: any gain, gamma or offset of the
 // hand is taken out); levels between b and T ramp linearly from 0. Then the
-// frame is resampled with bilinear interpolation (k x k samples per output
-// pixel, k = ceil(zoom out), when it shrinks) so that the hand's centre and
+// frame is resampled with bilinear interpolation (k x k samples averaged per
+// output pixel, k = ceil(zoom out), when it shrinks by more than 1.25x) so that the hand's centre and
 // scale land on the canonical ones; outside the source is background (0).
 // The canonical centre, scale and quantiles are the means over the training
 // frames (Fit), saved with the model. Doubles in a fixed order, one frame at

@@ -116,11 +116,16 @@ PERTURBATIONS = ["shift-x-3", "shift-x-6", "shift-y-3", "shift-y-6", "scale-0.9"
 ROBUST_SETS = {("DA-TEST", "paper"), ("DV-TEST-1", "paper")}
 
 
+def rj_repeats(entry):
+    return sorted(entry.get("repeats", []))
+
+
 def check_robust(results, entries, ck):
-    """ROBUST (issue 28): where a run has perturbed rows, every run of every
-    entry of DA-TEST and DV-TEST-1 on `paper` has them, for every perturbation,
-    on the run's own test sets; results.json's "robust" section is recomputed
-    from them (means over repeats, ratio and change to the unperturbed means)."""
+    """ROBUST (issue 28): where a run has perturbed rows, repeat 0 (and only
+    repeat 0) of every entry of DA-TEST and DV-TEST-1 on `paper` has them, for
+    every perturbation, on the run's own test sets; results.json's "robust"
+    section is recomputed from them (means over those runs, ratio and change
+    to the same runs' unperturbed means)."""
     robust = {(r["experiment"], r["dataset"], r["method"], r["preset"]): r for r in results.get("robust", [])}
     with_perturbed = [k for k, e in entries.items() if any("perturbed" in r for r in e["runs"])]
     if not with_perturbed:
@@ -138,7 +143,10 @@ def check_robust(results, entries, ck):
             ck.fail(f"{where0}: no 'robust' entry")
             continue
         per = {}  # (perturbation, class, view) -> rows over runs
-        for run in e["runs"]:
+        perturbed_runs = [r for r in e["runs"] if "perturbed" in r]
+        if sorted(r["repeat"] for r in perturbed_runs) != [0] or rj_repeats(robust[key]) != [0]:
+            ck.fail(f"{where0}: perturbed repeats {[r['repeat'] for r in perturbed_runs]}, expected [0]")
+        for run in perturbed_runs:
             got = [p.get("perturbation") for p in run.get("perturbed", [])]
             if got != PERTURBATIONS:
                 ck.fail(f"{where0} repeat {run['repeat']}: perturbations {got}")
@@ -155,7 +163,7 @@ def check_robust(results, entries, ck):
                         ck.fail(f"{where0} {p['perturbation']} {g}: E_SEL present in one of perturbed and unperturbed")
                     per.setdefault((p["perturbation"], g), []).append(r)
         unperturbed = {}
-        for r in e["runs"]:
+        for r in perturbed_runs:
             for row in r["rows"]:
                 unperturbed.setdefault((row["class"], float(row["view"])), []).append(row)
         rj = robust[key]
@@ -166,8 +174,8 @@ def check_robust(results, entries, ck):
             for row in p["rows"]:
                 g = (row["class"], float(row["view"]))
                 rows, base = per.get((p["perturbation"], g), []), unperturbed.get(g, [])
-                if len(rows) != len(e["runs"]) or len(base) != len(e["runs"]):
-                    ck.fail(f"{where0} {p['perturbation']} {g}: mean over {len(rows)} of {len(e['runs'])} runs")
+                if len(rows) != len(perturbed_runs) or len(base) != len(perturbed_runs):
+                    ck.fail(f"{where0} {p['perturbation']} {g}: mean over {len(rows)} of {len(perturbed_runs)} runs")
                     continue
                 m = mean_sd([r["rms"] for r in rows])[0]
                 b = mean_sd([r["rms"] for r in base])[0]
