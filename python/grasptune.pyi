@@ -86,6 +86,10 @@ class Estimate:
     def mixture_sds(self) -> npt.NDArray[np.float32] | None: ...  # (N, K, 16)
 
 class Model:
+    # images: (N, H, W) or (H, W) of the model's size. A model trained with
+    # image normalisation (preset best) brings each to its canonical framing
+    # and intensity first, exactly as `grasptune estimate` and the C++ API do;
+    # an image without a hand region (or with two) raises ValueError naming it.
     def estimate(
         self,
         images: npt.NDArray[np.uint8] | npt.NDArray[np.floating],

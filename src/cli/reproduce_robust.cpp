@@ -120,12 +120,17 @@ std::string RobustReport(const std::filesystem::path& out, const std::vector<Rep
       rule += "---:|---:|";
     }
     md += header + "\n" + rule + "\n";
-    std::vector<std::string> groups{"none"};
+    // Short group labels for the chart (the bitmap font's width).
+    const std::vector<std::string> short_names = {"X3",  "X6",   "Y3",   "Y6",    "S0.9",  "S0.95", "S1.1",
+                                                  "G0.8", "G1.2", "GM0.7", "GM1.5", "BG30", "N8",    "BLUR"};
+    std::vector<std::string> groups{"NONE"};
     std::vector<ChartSeries> series;
-    for (const auto* e : shown) series.push_back({e->method.Label(), {}, {}});
+    for (const auto* e : shown)
+      series.push_back({e->method.preset == "best" ? e->method.method : e->method.method + " " + e->method.preset, {}, {}});
     const std::vector<SummaryRow> best_base = best ? SummaryOf(*best, -1) : std::vector<SummaryRow>{};
     for (int k = -1; k < int(perturbations.size()); ++k) {
-      if (k >= 0) groups.push_back(perturbations[size_t(k)].name);
+      if (k >= 0)
+        groups.push_back(size_t(k) < short_names.size() ? short_names[size_t(k)] : perturbations[size_t(k)].name);
       std::string line = fmt::format("| {} |", k < 0 ? "none (as rendered)" : perturbations[size_t(k)].name);
       for (size_t m = 0; m < shown.size(); ++m) {
         const double rms = MeanRms(SummaryOf(*shown[m], k));
@@ -151,7 +156,7 @@ std::string RobustReport(const std::filesystem::path& out, const std::vector<Rep
     // The chart: action-tuned (best and paper) and the baselines that do not tune to actions.
     std::vector<ChartSeries> drawn;
     for (auto& s : series)
-      if (s.name == "action-tuned" || s.name == "action-tuned (paper)" || s.name == "ridge" || s.name == "knn" ||
+      if (s.name == "action-tuned" || s.name == "action-tuned paper" || s.name == "ridge" || s.name == "knn" ||
           s.name == "global-mdn")
         drawn.push_back(std::move(s));
     if (!drawn.empty()) {
@@ -159,7 +164,10 @@ std::string RobustReport(const std::filesystem::path& out, const std::vector<Rep
       std::filesystem::create_directories((out / rel).parent_path());
       WritePng(out / rel, GroupedBarChart(fmt::format("ROBUST {} RMS ON {}", experiment, dataset), groups, drawn));
       written->push_back(rel);
-      md += fmt::format("\n![ROBUST: RMS per perturbation, mean over test sets]({})\n", rel);
+      md += fmt::format(
+          "\n![ROBUST: RMS per perturbation, mean over test sets]({})\n\nChart labels: X3/X6 and Y3/Y6 shifts, S "
+          "scale, G gain, GM gamma, BG30 background, N8 noise, BLUR 3x3 blur.\n",
+          rel);
     }
     md += "\n";
   }

@@ -11,6 +11,7 @@
 
 #include "dataset/generator.h"
 #include "experiments/baseline.h"
+#include "experiments/perturbation.h"
 #include "experiments/presets.h"
 #include "util/error.h"
 #include "util/json_text.h"
@@ -167,6 +168,38 @@ TEST(Protocol, SameSeedGivesTheSameEstimatesWhateverTheThreadCount) {
     for (size_t k = 0; k < one[m].predictions.size(); ++k) {
       EXPECT_EQ(one[m].predictions[k].estimate, many[m].predictions[k].estimate);
       EXPECT_EQ(one[m].predictions[k].selected_view, many[m].predictions[k].selected_view);
+    }
+  }
+}
+
+// ROBUST: every method's run carries every perturbation's metrics on the
+// same test sets; the unperturbed results are those of a run without ROBUST.
+TEST(Protocol, RobustAddsPerturbedMetricsAndLeavesTheRunAlone) {
+  const ProtocolFixture& f = SharedProtocolRuns();
+  ProtocolOptions p = SmallProtocol();
+  p.robust = true;
+  const std::vector<MethodRun> robust = RunRepeat(f.data, "small set", f.specs[0], p, 0);
+  const std::vector<MethodRun>& plain = f.runs[0][0];
+  ASSERT_EQ(robust.size(), plain.size());
+  for (size_t m = 0; m < robust.size(); ++m) {
+    SCOPED_TRACE(robust[m].method.Label());
+    EXPECT_TRUE(plain[m].perturbed.empty());
+    ASSERT_EQ(robust[m].perturbed.size(), RobustPerturbations().size());
+    ASSERT_EQ(robust[m].groups.size(), plain[m].groups.size());
+    for (size_t g = 0; g < plain[m].groups.size(); ++g) EXPECT_EQ(robust[m].groups[g].rms, plain[m].groups[g].rms);
+    bool any_differs = false;
+    for (size_t k = 0; k < robust[m].perturbed.size(); ++k) {
+      const PerturbedRun& pr = robust[m].perturbed[k];
+      EXPECT_EQ(pr.perturbation, RobustPerturbations()[k].name);
+      ASSERT_EQ(pr.groups.size(), plain[m].groups.size());
+      for (size_t g = 0; g < pr.groups.size(); ++g) {
+        EXPECT_EQ(pr.groups[g].frames, plain[m].groups[g].frames);
+        EXPECT_EQ(pr.groups[g].esel_pct.has_value(), plain[m].groups[g].esel_pct.has_value());
+        any_differs = any_differs || pr.groups[g].rms != plain[m].groups[g].rms;
+      }
+    }
+    if (robust[m].method.method != "mean-pose") {
+      EXPECT_TRUE(any_differs);
     }
   }
 }

@@ -56,6 +56,24 @@ const MethodRun& RunOf(const std::string& method, const std::string& preset = "b
   throw std::runtime_error("no run of " + method);
 }
 
+// ROBUST's perturbed metrics come back as written.
+TEST(RunCache, PerturbedMetricsRoundTrip) {
+  MethodRun run = RunOf("action-tuned");
+  run.perturbed.push_back({"shift-x-3", run.groups});
+  run.perturbed.back().groups.front().rms += 0.25;
+  run.perturbed.push_back({"blur-3x3", run.groups});
+  const std::string bytes = SerializeRun(run);
+  const MethodRun back = DeserializeRun(bytes, "test");
+  ASSERT_EQ(back.perturbed.size(), 2u);
+  EXPECT_EQ(back.perturbed[0].perturbation, "shift-x-3");
+  EXPECT_EQ(back.perturbed[1].perturbation, "blur-3x3");
+  ASSERT_EQ(back.perturbed[0].groups.size(), run.groups.size());
+  EXPECT_EQ(back.perturbed[0].groups.front().rms, run.groups.front().rms + 0.25);
+  EXPECT_EQ(back.perturbed[1].groups.front().esel_pct, run.groups.front().esel_pct);
+  EXPECT_EQ(SerializeRun(back), bytes);
+  EXPECT_NE(bytes, SerializeRun(RunOf("action-tuned")));
+}
+
 TEST(RunCache, ARunReadBackIsTheRunWritten) {
   for (const MethodRun& run : SharedCacheRuns().runs) {
     SCOPED_TRACE(run.method.Label());

@@ -136,6 +136,12 @@ def test_errors_are_python_exceptions_with_the_cli_messages(work, data_file, mod
         model.estimate(np.full((2, 135, 98), 1.5))
     with pytest.raises(ValueError, match=r"\[0, 1\]"):
         model.estimate(np.full((2, 135, 98), np.nan, np.float32))
+    # The model normalises frames (preset best): a frame without a hand is an
+    # error naming it, as in `grasptune estimate`, never a guess.
+    frames = np.array(gt.load_dataset(data_file).images[:3])
+    frames[1] = 0
+    with pytest.raises(ValueError, match="image 1: no hand found"):
+        model.estimate(frames)
     ds = gt.load_dataset(data_file)
     with pytest.raises(ValueError, match="LP"):
         gt.train(ds, classes=["LP"], split=(2, 2, 2), quick=True, progress=False)
