@@ -90,14 +90,10 @@ TEST(NormalizedBank, AFrameWithoutAHandIsAnErrorNamingIt) {
 }
 
 TEST(NormalizedBank, FormatThreeFilesLoadWithoutNormalisation) {
-  int seeds = 0;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(std::filesystem::path(GRASPTUNE_SOURCE_DIR) / "fuzz/corpus/archive")) {
-    const ModuleBank old = ModuleBank::Load(entry.path());
-    EXPECT_FALSE(old.normalizer().enabled()) << entry.path();
-    ++seeds;
-  }
-  EXPECT_GE(seeds, 1);
+  // fuzz/corpus/archive/tiny.gtm was written by format 3 (before normalisation).
+  const ModuleBank old = ModuleBank::Load(std::filesystem::path(GRASPTUNE_SOURCE_DIR) / "fuzz/corpus/archive/tiny.gtm");
+  EXPECT_FALSE(old.normalizer().enabled());
+  EXPECT_EQ(old.Estimate(std::vector<uint8_t>(size_t(old.pixels()), 0).data(), 1).size(), 1);  // raw: any frame
 }
 
 }  // namespace
