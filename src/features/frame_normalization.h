@@ -38,7 +38,7 @@ namespace grasptune {
 
 struct FrameNormalizationOptions {
   bool enabled = false;          // false: frames as they are (the paper)
-  int min_contrast = 40;         // foreground: at least this many gray levels above the background
+  int min_contrast = 16;         // foreground: at least this many gray levels above the background
   double noise_factor = 4;       // ... and this many robust SDs (1.4826 MAD) of the border
   int min_area = 30;             // pixels of the hand region, at least
   double ambiguity_ratio = 0.5;  // a second region this large (relative to the largest) is an error
