@@ -14,11 +14,12 @@ namespace grasptune {
 namespace {
 
 // Bumped whenever the fields below change. Every earlier format still loads
-// (tests/bank/data/ keeps a file of each): 1, the MDN and the forward MLP;
-// 2, with the inverse model's linear skip path; 3, with the module's
-// training pose range. A module without a field is what it was then: no skip
-// path, no clamp to a pose range.
-constexpr int64_t kBankFormat = 3;
+// (tests/bank/data/ keeps a file of formats 1 and 2): 1, the MDN and the
+// forward MLP; 2, with the inverse model's linear skip path; 3, with the
+// module's training pose range; 4, with the image normalisation. A file
+// without a field is what it was then: no skip path, no clamp to a pose
+// range, raw frames.
+constexpr int64_t kBankFormat = 4;
 constexpr int64_t kOldestBankFormat = 1;
 constexpr int64_t kMaxModules = 100000;
 
@@ -31,6 +32,7 @@ std::string ModuleBank::SaveToBytes() const {
   w.Str("grasptune_version", kVersion);
   w.Str("info", DumpJson(info_));
   SaveFeatureExtractor(*extractor_, w);
+  normalizer_.Save(w);
   w.I64("modules", int64_t(modules_.size()));
   for (const auto& m : modules_) {
     ArchiveWriter c("module");
@@ -71,6 +73,7 @@ ModuleBank ModuleBank::LoadFromBytes(const std::string& bytes, const std::string
     Fail("model file '{}': its info record is not JSON ({})", source, e.what());
   }
   std::unique_ptr<FeatureExtractor> fe = LoadFeatureExtractor(r);
+  FrameNormalizer normalizer = format >= 4 ? FrameNormalizer::Load(r) : FrameNormalizer();
   const int64_t count = r.I64("modules");
   if (count < 1 || count > kMaxModules) Fail("model file '{}' is corrupt (module count {})", source, count);
   std::vector<Module> modules;
@@ -100,7 +103,7 @@ ModuleBank ModuleBank::LoadFromBytes(const std::string& bytes, const std::string
     }
     modules.push_back(std::move(m));
   }
-  return ModuleBank(std::move(fe), std::move(modules), std::move(info));
+  return ModuleBank(std::move(fe), std::move(modules), std::move(info), std::move(normalizer));
 }
 
 }  // namespace grasptune

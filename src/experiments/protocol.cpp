@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -10,6 +11,7 @@
 
 #include "bank/seeds.h"
 #include "experiments/baseline.h"
+#include "experiments/perturbation.h"
 #include "experiments/presets.h"
 #include "util/error.h"
 #include "util/progress.h"
@@ -172,11 +174,14 @@ std::vector<MethodRun> RunRepeat(const ExperimentFrames& frames, const std::stri
   std::map<std::string, ModuleBank> banks;
   std::map<std::string, double> bank_seconds;
   std::map<std::string, std::vector<std::string>> bank_reports;
+  std::optional<PreparedFeatures> raw_prep;  // for presets that train on raw frames, when `best` normalises
   for (const auto& p : presets) {
     BankSpec bp = b;
     bp.train = options.TrainOptions(p);
     BuildSummary s;
-    banks.emplace(p, TrainBank(data, source, bp, prep, &s));
+    const bool other = bp.train.normalization.enabled != b.train.normalization.enabled;
+    if (other && !raw_prep) raw_prep = PrepareFeatures(data, source, bp);
+    banks.emplace(p, TrainBank(data, source, bp, other ? *raw_prep : prep, &s));
     bank_seconds[p] = s.seconds;
     bank_reports[p] = s.train.module_reports;
     say(fmt::format("action-tuned bank ({}) trained in {:.1f} s", p, s.seconds));
@@ -234,6 +239,7 @@ std::vector<MethodRun> RunRepeat(const ExperimentFrames& frames, const std::stri
   if (banks.count("best")) fit.bank = &banks.at("best");
 
   std::vector<MethodRun> runs;
+  std::vector<std::unique_ptr<Baseline>> fitted(options.methods.size());  // kept for ROBUST
   for (const auto& m : options.methods) {
     Stopwatch clock;
     if (m.method == "action-tuned") {
@@ -251,9 +257,38 @@ std::vector<MethodRun> RunRepeat(const ExperimentFrames& frames, const std::stri
           MakeRun(m, repeat, seed, prep.split, test_data, test_rows, out.angles, out.selected, best, spec.any_view));
       runs.back().notes = {method->Describe()};
       runs.back().seconds = clock.Seconds();
+      fitted[runs.size() - 1] = std::move(method);
     }
     say(fmt::format("{} in {:.1f} s", m.Label(), runs.back().seconds));
   }
+  if (!options.robust) return runs;
+
+  // ROBUST: the same test frames perturbed, estimated by what was fitted above.
+  Stopwatch robust_clock;
+  for (const Perturbation& p : RobustPerturbations()) {
+    std::vector<uint8_t> perturbed = images;
+    ApplyPerturbation(p, perturbed.data(), test_rows.size(), test_data.width, test_data.height, seed,
+                      options.threads);
+    const Estimates best_p = best.Estimate(perturbed.data(), test_rows.size(), eo);
+    BaselineTestData test_p = test;
+    test_p.x = best_p.features.cast<double>();
+    for (size_t k = 0; k < options.methods.size(); ++k) {
+      const MethodSpec& m = options.methods[k];
+      MethodRun r;
+      if (m.method == "action-tuned") {
+        const ModuleBank& bank = banks.at(m.preset);
+        const Estimates e = &bank == &best ? best_p : bank.Estimate(perturbed.data(), test_rows.size(), eo);
+        r = MakeRun(m, repeat, seed, prep.split, test_data, test_rows, e.angles.cast<double>(), e.selected, bank,
+                    spec.any_view);
+      } else {
+        const BaselineOutput out = fitted[k]->Predict(test_p);
+        r = MakeRun(m, repeat, seed, prep.split, test_data, test_rows, out.angles, out.selected, best, spec.any_view);
+      }
+      runs[k].perturbed.push_back({p.name, std::move(r.groups)});
+    }
+  }
+  say(fmt::format("ROBUST: {} perturbations of {} test frames in {:.1f} s", RobustPerturbations().size(),
+                  test_rows.size(), robust_clock.Seconds()));
   return runs;
 }
 

@@ -405,9 +405,9 @@ TEST(OldModelFiles, EveryEarlierFormatLoads) {
 
 TEST(OldModelFiles, AFormatFromTheFutureIsRefusedByName) {
   ArchiveWriter future("system");
-  future.I64("bank_format", 4);
+  future.I64("bank_format", 5);
   const std::string e = test_support::ErrorOf([&] { ModuleBank::LoadFromBytes(future.Bytes(), "new.gtm"); });
-  EXPECT_NE(e.find("model file 'new.gtm' has system format 4, this grasptune reads formats 1 to 3 (written by a "
+  EXPECT_NE(e.find("model file 'new.gtm' has system format 5, this grasptune reads formats 1 to 4 (written by a "
                    "newer grasptune?)"),
             std::string::npos)
       << e;

@@ -89,7 +89,13 @@ def test_read_png_gives_what_estimate_reads(work, files, cli):
     cli("estimate", model_path, work / "big.png", work / "frame.png", "--json", work / "est.json")
     want = json.loads((work / "est.json").read_text())["estimates"]
     est = model.estimate(np.stack([fitted, gt.read_png(work / "frame.png", size=(w, h))]))
+    # The frame of the model's size estimates as the command does. The larger
+    # one does not: with a model that normalises its frames (preset best),
+    # the command finds the hand in the full image, where read_png(size=...)
+    # shrinks the whole image first.
     for i, row in enumerate(want):
+        if i == 0 and model.info.get("normalization", {}).get("enabled", True):
+            continue
         got = dict(zip(gt.joint_names, est.angles[i].tolist()))
         assert got == pytest.approx(row["angles"], abs=1e-4)
         assert est.class_names[est.grasp_class[i]] == row["selected_class"]
