@@ -65,10 +65,8 @@ if(GRASPTUNE_UNITY_BUILD)
 endif()
 # Code off the hot paths (the tests, the CLI's commands, the Python bindings)
 # is compiled with less optimisation: most of a cold build's time is there,
-# and the work they time runs in the libraries, at -O3. The level can change
-# floating-point results (GCC contracts to fused multiply-adds where its
-# optimiser sees them, below), so no library is glue code: the glue's own
-# arithmetic was checked to change no output of grasptune reproduce.
+# and the work they time runs in the libraries, at -O3. Without contraction
+# (-ffp-contract=off, below) the level changes no floating-point result.
 set(GRASPTUNE_GLUE_OPTIMIZATION "-O1" CACHE STRING "Optimisation flag for the tests, the CLI and the Python bindings in a Release build")
 # The glue code shares one precompiled header of its own (below): the first
 # glue target made (test_util, or gt_cli without tests) makes it, with
@@ -172,23 +170,21 @@ elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   add_compile_options(-march=x86-64-v3)
 endif()
 
-# Contraction of a * b + c into fused multiply-adds. GCC contracts C++ by
-# default (-ffp-contract=fast: only its C front end turns it off in ISO mode;
-# `a * b + c` at -O2 for x86-64-v3 compiles to vfmadd132sd; at -O1, without
-# -fexpensive-optimizations, it does not), wherever its optimiser finds the
-# pattern, so the bytes of a result depend on the compiler
-# and on the optimisation level of the code that computes it: the grasp, data
-# set and experiment libraries built at -O1 instead of -O3 generate another
-# data set. Hence one level for all the libraries, and the glue code's -O1
-# only where it was checked to change no output (below). The clang builds
-# (sanitizers, fuzzing) do not contract at all: they compute what the source
-# says and are not expected to give the GCC build's bytes. (The clang-only
-# contact failure was an unsequenced order of random draws,
-# src/grasp/placement.cpp, not rounding; its test passes under clang with or
-# without this flag.)
-if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  add_compile_options(-ffp-contract=off)
-endif()
+# No contraction of a * b + c into fused multiply-adds, for every compiler.
+# GCC contracts C++ by default (-ffp-contract=fast: only its C front end
+# turns it off in ISO mode; `a * b + c` at -O2 for x86-64-v3 compiles to
+# vfmadd132sd; at -O1, without -fexpensive-optimizations, it does not),
+# wherever its optimiser finds the pattern after inlining, so the bytes of a
+# result depended on the optimisation level, on the unity batch and the
+# precompiled header that decide which copy of an inline function a unit
+# uses, and on the compiler. Without it each operation rounds as the source
+# says, and the bytes are the same whatever the build switches (.ci/run
+# compares a build without unity batches or precompiled headers, every file at
+# -O2, with the default one: scripts/compare_builds.py). Fused multiply-adds
+# written as such (Eigen's packet math, the projection kernels' intrinsics)
+# are kept. (The clang-only contact failure was an unsequenced order of
+# random draws, src/grasp/placement.cpp, not rounding.)
+add_compile_options(-ffp-contract=off)
 
 # The int16 projection kernels: one file per instruction set, each built for
 # just that set and chosen at run time (src/features/projection_kernel_choice.h).

@@ -104,4 +104,4 @@ fuzz: configure-asan
 	@bash scripts/fuzz build-asan $(FUZZ_SECONDS)
 
 clean:
-	rm -rf $(BUILD) $(BUILD).configure.log build-asan build-tsan build-fuzz *.configure.log
+	rm -rf $(BUILD) $(BUILD).configure.log build-asan build-tsan build-fuzz build-plain *.configure.log
