@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bank/sequence_decoding.h"
 #include "bank/bank_description.h"
 #include "bank/module_bank.h"
 #include "bank/uncertainty.h"
@@ -55,7 +56,8 @@ py::array_t<T> Copy(const T* data, std::vector<py::ssize_t> shape) {
   return a;
 }
 
-PyEstimate Estimate(const PyModel& m, py::array images, std::optional<double> soft, int threads, bool mixture) {
+PyEstimate Estimate(const PyModel& m, py::array images, std::optional<double> soft, int threads, bool mixture,
+                    std::optional<double> sequence) {
   const char kind = images.dtype().kind();
   const bool is_uint8 = kind == 'u' && images.itemsize() == 1;
   if (!is_uint8 && kind != 'f')
@@ -94,6 +96,7 @@ PyEstimate Estimate(const PyModel& m, py::array images, std::optional<double> so
     options.soft_combination = true;
     options.temperature = *soft;
   }
+  if (sequence && soft) Fail("estimate: sequence and soft: choose one way of combining the modules");
   std::string why;
   if (!options.IsValid(&why)) Fail("estimate: {}", why);
   Estimates e;
@@ -101,6 +104,12 @@ PyEstimate Estimate(const PyModel& m, py::array images, std::optional<double> so
   {
     py::gil_scoped_release release;
     e = m.bank.Estimate(img.data(), n, options);
+    if (sequence) {
+      SequenceOptions so;
+      so.error_scale = 0;  // from the sequence itself
+      so.view_step_cost = *sequence;
+      DecodeEstimatesAsSequence(m.bank, so, &e);
+    }
     u = ComputeUncertainty(m.bank, e, mixture);
   }
   PyEstimate out;
@@ -169,8 +178,10 @@ void BindModel(py::module_& m) {
 
   py::class_<PyModel>(m, "Model", "A trained module bank (the command line's model file).")
       .def("estimate", &Estimate, py::arg("images"), py::kw_only(), py::arg("soft") = py::none(),
-           py::arg("threads") = 0, py::arg("mixture") = false,
-           "Estimates images of the model's size, (N, H, W) or one (H, W): uint8, or float with values in [0, 1] (rounded to 8-bit levels).")
+           py::arg("threads") = 0, py::arg("mixture") = false, py::arg("sequence") = py::none(),
+           "Estimates images of the model's size, (N, H, W) or one (H, W): uint8, or float with values in [0, 1] (rounded to 8-bit levels). "
+           "sequence=C decodes the N images, in order, as one action (one class, a view that moves at most to a "
+           "neighbouring module's per frame at cost C; as `estimate --sequence --sequence-view-cost C`).")
       .def(
           "save",
           [](const PyModel& model, const std::filesystem::path& path) {

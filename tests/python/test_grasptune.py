@@ -249,3 +249,20 @@ def test_type_stubs_name_what_the_module_has():
         members = {n.name for n in cls.body if isinstance(n, ast.FunctionDef)} - {"__init__", "__len__"}
         assert members <= set(dir(getattr(gt, cls.name))), cls.name
         assert {m for m in dir(getattr(gt, cls.name)) if not m.startswith("_")} <= members, cls.name
+
+
+def test_sequence_decodes_one_class_for_an_action(data_file, model):
+    ds = gt.load_dataset(data_file)
+    frames = ds.images[:20]  # one action, in frame order
+    seq = model.estimate(frames, sequence=4.0)
+    assert len(set(seq.grasp_class.tolist())) == 1
+    # Where the decoded module is the frame-wise one, the estimate is the same.
+    plain = model.estimate(frames)
+    same = seq.module == plain.module
+    np.testing.assert_array_equal(seq.angles[same], plain.angles[same])
+    fixed = model.estimate(frames, sequence=float("inf"))
+    assert len(set(fixed.module.tolist())) == 1  # an infinite step cost keeps the first frame's view
+    with pytest.raises(ValueError):
+        model.estimate(frames, sequence=-1.0)
+    with pytest.raises(ValueError):
+        model.estimate(frames, sequence=1.0, soft=1.0)
