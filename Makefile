@@ -20,7 +20,7 @@ TSAN_TESTS ?= Generator|Bank|Estimate|Thread|Parallel|Concurrent|Pca|Hog|Blocked
 # pose sampling tests (minutes under ASan) are left to test-sanitize.
 SAN_INPUT_TARGETS = test_util test_hand test_grasp test_dataset test_nn test_bank
 SAN_INPUT_LABELS = ^(util|hand|grasp|dataset|nn|bank)$$
-SAN_INPUT_EXCLUDE = ^(PaperProtocol|Action)\.
+SAN_INPUT_EXCLUDE = ^(PaperProtocol\.|Action\.|Synergy\.PaperRepeats)
 
 # Ninja (scripts/setup installs it) schedules the whole build at once, where
 # Make builds target by target. A build folder configured with another

@@ -11,6 +11,7 @@ usage: compare_builds.py GRASPTUNE_A GRASPTUNE_B HAND.glb WORK_DIR
 import filecmp
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -34,9 +35,22 @@ def files_under(d):
     return sorted(out)
 
 
+# Cached data sets are named <name>-<hash>.h5, the hash covering the code
+# that made them (so each build names its own): compared by <name>.
+CACHED = re.compile(r"^(cache/[a-z-]+)-[0-9a-f]{16}\.h5$")
+
+
+def key(path):
+    m = CACHED.match(path)
+    return m.group(1) + ".h5" if m else path
+
+
 def without_timings(path):
     j = json.load(open(path))
     j.pop("seconds", None)
+    for d in j["datasets"]:  # the cached files' names (their hashes cover the code)
+        for k in ("file", "jittered_file", "any_view_file"):
+            d.pop(k, None)
     for e in j["experiments"]:
         for r in e["runs"]:
             r.pop("seconds", None)
@@ -53,10 +67,15 @@ for name, exe in (("a", A), ("b", B)):
               "cache"], base)
 
 a, b = os.path.join(WORK, "a"), os.path.join(WORK, "b")
-compared = [f for f in files_under(a) if f.endswith((".h5", ".csv", ".png"))]
-_, mismatch, errors = filecmp.cmpfiles(a, b, compared, shallow=False)
-if mismatch or errors or len(compared) < 10:
-    failures.append(f"files that differ: {mismatch + errors} (of {len(compared)})")
+in_a = {key(f): f for f in files_under(a) if f.endswith((".h5", ".csv", ".png"))}
+in_b = {key(f): f for f in files_under(b) if f.endswith((".h5", ".csv", ".png"))}
+if sorted(in_a) != sorted(in_b):
+    failures.append(f"the builds wrote other files: {sorted(set(in_a) ^ set(in_b))}")
+mismatch = [k for k in sorted(set(in_a) & set(in_b))
+            if not filecmp.cmp(os.path.join(a, in_a[k]), os.path.join(b, in_b[k]), shallow=False)]
+compared = list(in_a)
+if mismatch or len(compared) < 10:
+    failures.append(f"files that differ: {mismatch} (of {len(compared)})")
 if without_timings(os.path.join(a, "out/results.json")) != without_timings(os.path.join(b, "out/results.json")):
     failures.append("results.json differs (timings aside)")
 print(f"compare_builds: {len(compared)} data set, CSV and picture files and results.json compared")

@@ -9,8 +9,10 @@ results.json that `grasptune reproduce --out OUT` wrote.
 A block sits between the lines `<!-- results_tables: NAME -->` and
 `<!-- results_tables: end -->`; --update replaces what is between them and
 leaves the rest of each file alone. NAME is `headline` (README.md: one row
-per data set and experiment, means over its test sets) or `tables`
-(docs/results.md: every method per test set, RMS, E_SEL and E_NORM).
+per data set and experiment, means over its test sets) or `tables-<data
+set>` (docs/results-<data set>.md: every method per test set, RMS, E_SEL,
+the mean absolute error in degrees, the per-action class accuracy where
+an experiment has several classes, and E_NORM).
 """
 import json
 import pathlib
@@ -129,10 +131,12 @@ def table(entries, metric):
     return "\n".join(lines) + "\n"
 
 
-def tables(results):
+def tables(results, only):
     out = []
     n = results["repeats"]
     for (dataset, name), entries in groups(results).items():
+        if dataset != only:
+            continue
         entries = [e for e in entries if e["summary"]]
         if not entries:
             continue
@@ -144,7 +148,7 @@ def tables(results):
             out.append(f"E_SEL, mean ± sd over {n} repeats:\n\n" + esel)
         out.append(f"Mean absolute angle error in degrees, mean ± sd over {n} repeats:\n\n" + table(entries, "mae"))
         action = table(entries, "action")
-        if action.count("\n") > 2:
+        if action.count("\n") > 2 and len({r["class"] for r in entries[0]["summary"]}) > 1:
             out.append(f"Per-action class accuracy, mean ± sd over {n} repeats:\n\n" + action)
         out.append(f"E_NORM in degrees, mean ± sd over {n} repeats:\n\n" + table(entries, "enorm"))
     return "\n".join(out)
@@ -177,14 +181,18 @@ def main():
         results = json.loads(path.read_text())
     except (OSError, ValueError) as e:
         raise SystemExit(f"results_tables: cannot read {path}: {e}")
-    blocks = {"headline": headline(results), "tables": tables(results)}
+    blocks = {"headline": headline(results)}
+    files = {"headline": "README.md"}
+    for d in results["datasets"]:
+        blocks[f"tables-{d['name']}"] = tables(results, d["name"])
+        files[f"tables-{d['name']}"] = f"docs/results-{d['name']}.md"
     if not update:
         for name, body in blocks.items():
             print(f"<!-- results_tables: {name} -->\n{body}<!-- results_tables: end -->\n")
         return
     # Both files checked before either is written.
     new = {}
-    for file, name in (("README.md", "headline"), ("docs/results.md", "tables")):
+    for name, file in files.items():
         target = root / file
         try:
             new[target] = (name, replace_block(target.read_text(encoding="utf-8"), name, blocks[name], target))

@@ -78,17 +78,20 @@ SequenceDecoding DecodeSequence(const std::vector<ModuleKey>& keys, const Eigen:
   return best;
 }
 
+double MedianSmallestError(const Eigen::Ref<const Eigen::MatrixXd>& errors) {
+  if (errors.rows() == 0 || errors.cols() == 0) Fail("median smallest error: no frames or no modules");
+  std::vector<double> smallest(static_cast<size_t>(errors.rows()));
+  for (long i = 0; i < errors.rows(); ++i) smallest[size_t(i)] = errors.row(i).minCoeff();
+  std::nth_element(smallest.begin(), smallest.begin() + smallest.size() / 2, smallest.end());
+  return std::max(smallest[smallest.size() / 2], 1e-12);
+}
+
 SequenceDecoding DecodeEstimatesAsSequence(const ModuleBank& bank, SequenceOptions options, Estimates* e) {
   GT_CHECK(e);
   const long n = e->errors.rows();
   if (n == 0) Fail("decode sequence: no frames");
   const Eigen::MatrixXd err = e->errors.cast<double>();
-  if (!(options.error_scale > 0)) {
-    std::vector<double> smallest(static_cast<size_t>(n));
-    for (long i = 0; i < n; ++i) smallest[size_t(i)] = err.row(i).minCoeff();
-    std::nth_element(smallest.begin(), smallest.begin() + smallest.size() / 2, smallest.end());
-    options.error_scale = std::max(smallest[smallest.size() / 2], 1e-12);
-  }
+  if (!(options.error_scale > 0)) options.error_scale = MedianSmallestError(err);
   std::vector<ModuleKey> keys;
   for (const auto& m : bank.modules()) keys.push_back(m.key);
   SequenceDecoding d = DecodeSequence(keys, err, options);

@@ -40,6 +40,11 @@ struct SequenceDecoding {
 SequenceDecoding DecodeSequence(const std::vector<ModuleKey>& keys, const Eigen::Ref<const Eigen::MatrixXd>& errors,
                                 const SequenceOptions& options);
 
+// The median over the rows (frames) of their smallest error (columns:
+// modules), at least 1e-12: the scale that the sequence decoding and the
+// soft combination divide errors by. Throws Error on no rows.
+double MedianSmallestError(const Eigen::Ref<const Eigen::MatrixXd>& errors);
+
 // `estimates` of one ordered sequence of frames (bank.Estimate of them, in
 // order) decoded as one action: each frame's selected module becomes its
 // decoded module and its angles that module's candidate. error_scale <= 0

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "bank/sequence_decoding.h"
 #include "experiments/baseline.h"
 #include "hand/angles.h"
 #include "util/error.h"
@@ -81,10 +82,7 @@ class Soft : public Baseline {
     if (d.x_val.rows() == 0) Fail("soft: needs validation frames");
     bank_ = d.bank;
     const BankCandidates c = ComputeCandidates(*bank_, d.x_val);
-    std::vector<double> smallest(size_t(c.errors.rows()));
-    for (long i = 0; i < c.errors.rows(); ++i) smallest[size_t(i)] = c.errors.row(i).minCoeff();
-    std::nth_element(smallest.begin(), smallest.begin() + smallest.size() / 2, smallest.end());
-    scale_ = std::max(smallest[smallest.size() / 2], 1e-12);
+    scale_ = MedianSmallestError(c.errors);
     best_ = INFINITY;
     // factor 0: hard selection (the action-tuned rule), so soft can only match or beat it on validation.
     for (double f : {0.0, 0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0}) {

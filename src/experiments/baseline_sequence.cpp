@@ -61,10 +61,7 @@ class Sequence : public Baseline {
     bank_ = d.bank;
     keys_ = Keys(*bank_);
     const BankCandidates c = ComputeCandidates(*bank_, d.x_val);
-    std::vector<double> smallest(size_t(c.errors.rows()));
-    for (long i = 0; i < c.errors.rows(); ++i) smallest[size_t(i)] = c.errors.row(i).minCoeff();
-    std::nth_element(smallest.begin(), smallest.begin() + smallest.size() / 2, smallest.end());
-    options_.error_scale = std::max(smallest[smallest.size() / 2], 1e-12);
+    options_.error_scale = MedianSmallestError(c.errors);
     best_ = INFINITY;
     for (double cost : {0.0, 1.0, 4.0, 16.0, 64.0, std::numeric_limits<double>::infinity()}) {
       SequenceOptions o = options_;

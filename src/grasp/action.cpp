@@ -24,6 +24,22 @@ double MinJerk(double u) {
 
 // A relaxed hand resting before the reach: fingers lightly curled, thumb
 // beside the index, so the grip aperture starts small.
+// The resting posture the starts scatter about (RelaxedStart's and
+// RestingStart's means): fingers lightly curled, thumb beside the index.
+JointAngles NominalRest() {
+  JointAngles a = JointAngles::Zero();
+  a[kThumbCmcFlex] = 20;
+  a[kThumbCmcAbd] = 8;
+  a[kThumbMcp] = 10;
+  a[kThumbIp] = 15;
+  const double mcp[4] = {25, 30, 35, 40}, pip[4] = {30, 35, 40, 45};
+  for (int f = 0; f < 4; ++f) {
+    a[kIndexMcp + 3 * f] = mcp[f];
+    a[kIndexPip + 3 * f] = pip[f];
+  }
+  return a;
+}
+
 // Marginal SDs of RelaxedStart's draws (thumb; fingers: a shared 6-degree
 // curl and 3 degrees of their own), for the synergy model.
 constexpr double kVariedResidualDeg = 1;
@@ -32,17 +48,7 @@ JointAngles RelaxedStartSynergy(std::mt19937_64& rng) {
   JointAngles sd;
   sd << 4, 3, 4, 5, 0, 0, 2, 0, 0, 2, 0, 0, 2, 0, 0, 2;
   for (int f = 0; f < 4; ++f) sd[kIndexMcp + 3 * f] = sd[kIndexPip + 3 * f] = std::hypot(6.0, 3.0);
-  JointAngles a = DrawSynergyDeviation(RestingSynergies(), sd, kVariedResidualDeg, rng);
-  a[kThumbCmcFlex] += 20;
-  a[kThumbCmcAbd] += 8;
-  a[kThumbMcp] += 10;
-  a[kThumbIp] += 15;
-  const double mcp[4] = {25, 30, 35, 40}, pip[4] = {30, 35, 40, 45};
-  for (int f = 0; f < 4; ++f) {
-    a[kIndexMcp + 3 * f] += mcp[f];
-    a[kIndexPip + 3 * f] += pip[f];
-  }
-  return ClampToLimits(a);
+  return ClampToLimits(NominalRest() + DrawSynergyDeviation(RestingSynergies(), sd, kVariedResidualDeg, rng));
 }
 
 JointAngles RelaxedStart(std::mt19937_64& rng) {
@@ -125,17 +131,7 @@ JointAngles RestingStart(double sd, std::mt19937_64& rng) {
 JointAngles RestingStartSynergy(double sd, double residual, std::mt19937_64& rng) {
   JointAngles s = JointAngles::Constant(sd);
   for (int i : {int(kThumbCmcAbd), int(kIndexAbd), int(kMiddleAbd), int(kRingAbd), int(kPinkyAbd)}) s[i] = sd / 2;
-  JointAngles a = DrawSynergyDeviation(RestingSynergies(), s, residual, rng);
-  a[kThumbCmcFlex] += 20;
-  a[kThumbCmcAbd] += 8;
-  a[kThumbMcp] += 10;
-  a[kThumbIp] += 15;
-  const double mcp[4] = {25, 30, 35, 40}, pip[4] = {30, 35, 40, 45};
-  for (int f = 0; f < 4; ++f) {
-    a[kIndexMcp + 3 * f] += mcp[f];
-    a[kIndexPip + 3 * f] += pip[f];
-  }
-  return ClampToLimits(a);
+  return ClampToLimits(NominalRest() + DrawSynergyDeviation(RestingSynergies(), s, residual, rng));
 }
 
 // From the start posture through the widest posture (grip aperture

@@ -23,7 +23,10 @@ def run(*args):
 
 printed = run()
 headline = printed.split("<!-- results_tables: headline -->\n", 1)[1].split("<!-- results_tables: end -->", 1)[0]
-tables = printed.split("<!-- results_tables: tables -->\n", 1)[1].split("<!-- results_tables: end -->", 1)[0]
+tables = ""
+for d in results["datasets"]:
+    begin = f"<!-- results_tables: tables-{d['name']} -->\n"
+    tables += printed.split(begin, 1)[1].split("<!-- results_tables: end -->", 1)[0]
 
 pairs = []
 for e in results["experiments"]:
@@ -53,15 +56,18 @@ with tempfile.TemporaryDirectory() as tmp:
     (root / "docs").mkdir()
     block = "<!-- results_tables: {} -->\nold\n<!-- results_tables: end -->\n"
     (root / "README.md").write_text("before\n" + block.format("headline") + "after\n")
-    (root / "docs" / "results.md").write_text("top\n" + block.format("tables") + "bottom\n")
+    for d in results["datasets"]:
+        (root / "docs" / f"results-{d['name']}.md").write_text("top\n" + block.format(f"tables-{d['name']}") +
+                                                              "bottom\n")
     run("--update", "--root", str(root))
     readme = (root / "README.md").read_text()
     assert readme.startswith("before\n<!-- results_tables: headline -->\n") and readme.endswith("end -->\nafter\n")
     assert "old" not in readme and headline.strip() in readme
-    res = (root / "docs" / "results.md").read_text()
-    assert res.startswith("top\n") and res.endswith("bottom\n") and "old" not in res and "### " in res
-    # A file without the markers is refused and neither file is written.
-    (root / "docs" / "results.md").write_text("no markers\n")
+    for d in results["datasets"]:
+        res = (root / "docs" / f"results-{d['name']}.md").read_text()
+        assert res.startswith("top\n") and res.endswith("bottom\n") and "old" not in res and "### " in res
+    # A file without the markers is refused and no file is written.
+    (root / "docs" / f"results-{results['datasets'][-1]['name']}.md").write_text("no markers\n")
     before = (root / "README.md").read_text()
     done = subprocess.run([sys.executable, script, str(out), "--update", "--root", str(root)],
                           capture_output=True, text=True)
