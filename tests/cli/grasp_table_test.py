@@ -8,28 +8,18 @@ usage: grasp_table_test.py GRASPTUNE HAND.glb SOURCE_DIR WORK_DIR
 import csv
 import json
 import os
-import shutil
-import struct
-import subprocess
 import sys
-import zlib
+
+import script_support
+from script_support import check, finish, fresh_dir, write_gray_png as write_png
 
 EXE, HAND, SRC, WORK = sys.argv[1:5]
 TABLE = os.path.join(SRC, "examples", "grasp_tripod.json")
-failures = []
-shutil.rmtree(WORK, ignore_errors=True)
-os.makedirs(WORK)
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what, flush=True)
-    if not ok:
-        failures.append(what)
+fresh_dir(WORK)
 
 
 def run(*args):
-    p = subprocess.run([EXE, *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=240)
-    return p.returncode, p.stdout, p.stderr
+    return script_support.run(EXE, *args, timeout=240)
 
 
 def path(name):
@@ -38,14 +28,7 @@ def path(name):
 
 def write_gray_png(file, width, height):
     """A plain 8-bit gray PNG (a gradient): any image goes into estimate."""
-    rows = b"".join(b"\0" + bytes((x * 7 + y * 3) % 256 for x in range(width)) for y in range(height))
-
-    def chunk(kind, data):
-        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
-
-    with open(file, "wb") as f:
-        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)) +
-                chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
+    write_png(file, [bytes((x * 7 + y * 3) % 256 for x in range(width)) for y in range(height)], width)
 
 
 data, model = path("tp.h5"), path("tp.gtm")
@@ -100,6 +83,4 @@ check(not os.path.exists(path("rep")) and not os.path.exists(out_h5), "reproduce
 leftovers = [f for f in os.listdir(WORK) if ".tmp-" in f]
 check(leftovers == [], f"no temporaries left ({leftovers})")
 
-if failures:
-    print(f"{len(failures)} failed", file=sys.stderr)
-    sys.exit(1)
+finish()

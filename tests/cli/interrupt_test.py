@@ -15,23 +15,10 @@ import subprocess
 import sys
 import time
 
+from script_support import check, files_under, finish, fresh_dir
+
 EXE, HAND, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
-failures = []
-shutil.rmtree(WORK, ignore_errors=True)
-os.makedirs(WORK)
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what, flush=True)
-    if not ok:
-        failures.append(what)
-
-
-def files_under(d):
-    out = []
-    for root, _, names in os.walk(d):
-        out += [os.path.relpath(os.path.join(root, n), d) for n in names]
-    return sorted(out)
+fresh_dir(WORK)
 
 
 def temporaries(d):
@@ -184,7 +171,5 @@ forced = subprocess.run(**reproduce("resumed", ["--fresh"]), capture_output=True
 check(forced.returncode == 0 and "reused 0 runs" in forced.stdout and "computed 90" in forced.stdout,
       "--fresh recomputes every run")
 
-if failures:
-    print(f"{len(failures)} check(s) failed", file=sys.stderr)
-    sys.exit(1)
+finish("check(s) failed")
 shutil.rmtree(WORK, ignore_errors=True)

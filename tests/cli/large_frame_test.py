@@ -12,30 +12,20 @@ usage: large_frame_test.py GRASPTUNE HAND.glb WORK_DIR
 """
 import json
 import os
-import shutil
-import struct
-import subprocess
 import sys
-import zlib
 
 import h5py
 import numpy as np
 
+import script_support
+from script_support import check, finish, fresh_dir, write_gray_png
+
 EXE, HAND, WORK = sys.argv[1:4]
-failures = []
-shutil.rmtree(WORK, ignore_errors=True)
-os.makedirs(WORK)
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what, flush=True)
-    if not ok:
-        failures.append(what)
+fresh_dir(WORK)
 
 
 def run(*args):
-    p = subprocess.run([EXE, *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=280)
-    return p.returncode, p.stdout, p.stderr
+    return script_support.run(EXE, *args, timeout=280)
 
 
 def path(name):
@@ -43,15 +33,7 @@ def path(name):
 
 
 def write_png(file, img):
-    h, w = img.shape
-    rows = b"".join(b"\0" + img[y].astype(np.uint8).tobytes() for y in range(h))
-
-    def chunk(kind, data):
-        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
-
-    with open(file, "wb") as f:
-        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 0, 0, 0, 0)) +
-                chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
+    write_gray_png(file, [img[y].astype(np.uint8).tobytes() for y in range(img.shape[0])], img.shape[1])
 
 
 def rescale(img, s):
@@ -95,8 +77,7 @@ check(rc == 0, f"generate test set: exit {rc} {err.strip()}")
 rc, _, err = run("train", train, "--classes", "PG,WH", "--views=0", "--split", "6/2/1", "--components", "20",
                  "--quick", "-q", "-o", model)
 check(rc == 0, f"train (preset best): exit {rc} {err.strip()}")
-if failures:
-    sys.exit(1)
+finish()
 
 with h5py.File(test, "r") as f:
     images = np.array(f["images"])
@@ -155,6 +136,4 @@ if rc == 0:
     e_raw = estimates(raw, alone[:2], "raw")
     check(len(e_raw) == 2 and all("frame_box" not in e for e in e_raw), "preset paper: no frame_box")
 
-if failures:
-    print(f"{len(failures)} failed", file=sys.stderr)
-    sys.exit(1)
+finish()
