@@ -12,8 +12,11 @@ std::string ModuleKey::Label() const {
   return s;
 }
 
-Eigen::MatrixXd ModuleCandidates(const Module& m, const Eigen::MatrixXd& x) {
-  Eigen::MatrixXd t = m.inverse.PredictMostProbable(x);
+const char* MdnReadoutName(MdnReadout r) { return r == MdnReadout::kHighestPeak ? "peak" : "prior"; }
+
+Eigen::MatrixXd ModuleCandidates(const Module& m, const Eigen::MatrixXd& x, MdnReadout readout) {
+  Eigen::MatrixXd t =
+      readout == MdnReadout::kHighestPeak ? m.inverse.PredictHighestPeak(x) : m.inverse.PredictMostProbable(x);
   if (!m.skip.empty()) t += m.skip.Apply(x);
   ClampToPoseRange(m, &t);
   return t;

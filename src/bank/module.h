@@ -54,10 +54,17 @@ struct Module {
   ModuleSelection selection;
 };
 
+// Which kernel of the inverse model's mixture gives the candidate: the one of
+// largest prior (the paper's "most probable branch"; the default everywhere)
+// or the one of largest prior / sigma^c (Bishop 1994, eq. 48).
+enum class MdnReadout { kLargestPrior, kHighestPeak };
+const char* MdnReadoutName(MdnReadout r);  // "prior", "peak"
+
 // The module's candidate poses (N x 16, degrees) for raw features x (N x D):
-// the mean of the most probable kernel of the inverse model, clamped to the
-// module's pose range.
-Eigen::MatrixXd ModuleCandidates(const Module& m, const Eigen::MatrixXd& x);
+// the mean of the chosen kernel of the inverse model (plus the skip path),
+// clamped to the module's pose range.
+Eigen::MatrixXd ModuleCandidates(const Module& m, const Eigen::MatrixXd& x,
+                                 MdnReadout readout = MdnReadout::kLargestPrior);
 // Clamps each row of poses (N x 16) to the module's pose range, if it has one.
 void ClampToPoseRange(const Module& m, Eigen::MatrixXd* poses);
 

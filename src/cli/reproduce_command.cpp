@@ -423,12 +423,13 @@ void AddReproduceCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--datasets", a->datasets, "Comma list of named data sets (default: all: paper, varied)");
   cmd->add_option("--methods", a->methods,
-                  "Comma list of methods (default: all: action-tuned, soft, sequence, fallback, oracle, global-mdn, ridge, knn, mean-pose)");
+                  "Comma list of methods (default: all: action-tuned, soft, sequence, fallback, blend, peak, oracle, global-mdn, ridge, knn, mean-pose)");
   cmd->add_option("--preset", a->presets,
                   "Comma list of presets of action-tuned: best, paper, no-<departure> (best with that one "
-                  "departure from the paper switched off), or ablation (best, paper and every no-<departure>)")
+                  "departure from the paper switched off), paper+<departure> (paper with that one switched on), or ablation "
+                  "(best, paper and every no-<departure>)")
       ->capture_default_str();
-  cmd->add_option("--experiments", a->experiments, "Comma list of experiments (default: all: DA-TEST, DV-TEST-1, DV-TEST-2)");
+  cmd->add_option("--experiments", a->experiments, "Comma list of experiments (default: all: DA-TEST, DV-TEST-1, DV-TEST-2, DV-TEST-2-JITTER, ANY-VIEW)");
   cmd->add_option("--split", a->split, "Actions per class for training/validation/test")->capture_default_str();
   cmd->add_option("--views", a->views, "Data set view azimuths instead of the preset's (start:step:stop or a list)");
   cmd->add_option("--actions", a->actions, "Actions per class instead of the preset's (small runs, tests)");

@@ -16,7 +16,8 @@ namespace {
 const std::vector<std::pair<std::string, std::function<std::unique_ptr<Baseline>()>>>& Registry() {
   static const std::vector<std::pair<std::string, std::function<std::unique_ptr<Baseline>()>>> table = {
       {"soft", MakeSoftBaseline},         {"sequence", MakeSequenceBaseline},
-      {"fallback", MakeFallbackBaseline},
+      {"fallback", MakeFallbackBaseline}, {"blend", MakeBlendBaseline},
+      {"peak", MakePeakBaseline},
       {"oracle", MakeOracleBaseline},     {"global-mdn", MakeGlobalMdnBaseline},
       {"ridge", MakeRidgeBaseline},       {"knn", MakeKnnBaseline},       {"mean-pose", MakeMeanPoseBaseline},
   };
@@ -47,12 +48,12 @@ double MeanSquaredError(const Eigen::MatrixXd& estimate, const Eigen::MatrixXd& 
   return (estimate - truth).rowwise().squaredNorm().mean();
 }
 
-BankCandidates ComputeCandidates(const ModuleBank& bank, const Eigen::MatrixXd& x) {
+BankCandidates ComputeCandidates(const ModuleBank& bank, const Eigen::MatrixXd& x, MdnReadout readout) {
   BankCandidates c;
   c.errors.resize(x.rows(), bank.num_modules());
   for (int j = 0; j < bank.num_modules(); ++j) {
     const Module& m = bank.modules()[j];
-    Eigen::MatrixXd pose = ModuleCandidates(m, x);
+    Eigen::MatrixXd pose = ModuleCandidates(m, x, readout);
     c.errors.col(j) = (m.forward.Predict(pose) - x).rowwise().squaredNorm();
     c.candidates.push_back(std::move(pose));
   }

@@ -25,6 +25,11 @@
 //   fallback    the action-tuned selection, but where every module's error
 //               exceeds the largest on its own validation frames (a frame no
 //               module recognises: an unseen view), the pooled ridge estimate
+//   blend       the action-tuned selection, the selected module's candidate
+//               blended with its better-reconstructing neighbour in view (same
+//               class), weights inverse to the reconstruction errors
+//   peak        the action-tuned bank with Bishop's eq. 48 read-out: each
+//               module's candidate is the kernel of largest prior / sigma^16
 //   soft        every module's candidate weighted by softmax(-err / T), err
 //               the forward model's reconstruction error; T = c * (median
 //               smallest validation error), c from a grid, lowest validation
@@ -98,6 +103,8 @@ std::unique_ptr<Baseline> MakeOracleBaseline();
 std::unique_ptr<Baseline> MakeSoftBaseline();
 std::unique_ptr<Baseline> MakeSequenceBaseline();
 std::unique_ptr<Baseline> MakeFallbackBaseline();
+std::unique_ptr<Baseline> MakeBlendBaseline();
+std::unique_ptr<Baseline> MakePeakBaseline();
 
 // Mean squared error per frame (sum over the 16 angles) of `estimate`.
 double MeanSquaredError(const Eigen::MatrixXd& estimate, const Eigen::MatrixXd& truth);
@@ -108,6 +115,7 @@ struct BankCandidates {
   std::vector<Eigen::MatrixXd> candidates;
   Eigen::MatrixXd errors;
 };
-BankCandidates ComputeCandidates(const ModuleBank& bank, const Eigen::MatrixXd& x);
+BankCandidates ComputeCandidates(const ModuleBank& bank, const Eigen::MatrixXd& x,
+                                 MdnReadout readout = MdnReadout::kLargestPrior);
 
 }  // namespace grasptune

@@ -52,6 +52,14 @@ const std::vector<std::string>& BankPresetNames() {
   return names;
 }
 
+bool IsBankPreset(const std::string& name) {
+  for (const auto& n : BankPresetNames())
+    if (n == name) return true;
+  for (const auto& d : PaperDepartures())
+    if (name == "paper+" + d.name) return true;
+  return false;
+}
+
 BankTrainOptions BankPreset(const std::string& name) {
   BankTrainOptions o;
   if (name == "best") return o;
@@ -64,7 +72,13 @@ BankTrainOptions BankPreset(const std::string& name) {
       d.revert(o);
       return o;
     }
-  Fail("unknown preset '{}' (known: {})", name, fmt::join(BankPresetNames(), ", "));
+  for (const auto& kept : PaperDepartures())
+    if (name == "paper+" + kept.name) {
+      for (const auto& d : PaperDepartures())
+        if (&d != &kept) d.revert(o);
+      return o;
+    }
+  Fail("unknown preset '{}' (known: {}, or paper+<departure>)", name, fmt::join(BankPresetNames(), ", "));
 }
 
 }  // namespace grasptune

@@ -3,6 +3,8 @@
 //   best   grasptune's defaults (BankTrainOptions())
 //   paper  the paper's exact configuration: every departure below switched off
 //   no-<departure>  best with that one departure switched off (the ablation)
+//   paper+<departure>  paper with that one departure switched on (not listed
+//                   by BankPresetNames: which departure alone rescues paper)
 // The departures of `best` from the paper, each one named, so the report and
 // README can list them and an ablation can switch them off one at a time.
 #include <string>
@@ -21,6 +23,8 @@ struct PaperDeparture {
 
 const std::vector<PaperDeparture>& PaperDepartures();
 const std::vector<std::string>& BankPresetNames();  // {"best", "paper", "no-<departure>"...}
+// A listed name or paper+<departure>.
+bool IsBankPreset(const std::string& name);
 // Throws Error naming the known presets when `name` is unknown.
 BankTrainOptions BankPreset(const std::string& name);
 

@@ -46,9 +46,9 @@ bool ProtocolOptions::IsValid(std::string* error) const {
   for (const auto& m : methods) {
     if (std::find(names.begin(), names.end(), m.method) == names.end())
       return fail(fmt::format("unknown method '{}' (known: {})", m.method, fmt::join(names, ", ")));
-    const auto& presets = BankPresetNames();
-    if (std::find(presets.begin(), presets.end(), m.preset) == presets.end())
-      return fail(fmt::format("unknown preset '{}' (known: {})", m.preset, fmt::join(presets, ", ")));
+    if (!IsBankPreset(m.preset))
+      return fail(fmt::format("unknown preset '{}' (known: {}, or paper+<departure>)", m.preset,
+                              fmt::join(BankPresetNames(), ", ")));
     if (m.method != "action-tuned" && m.preset != "best")
       return fail(fmt::format("method '{}' has only the preset 'best'", m.method));
   }

@@ -91,6 +91,25 @@ Eigen::MatrixXd Mdn::PredictMostProbable(const Eigen::MatrixXd& x) const {
   return out_.Invert(MdnMostProbableMeans(ShapeOf(*this), Activations(*this, x)).transpose());
 }
 
+Eigen::MatrixXd Mdn::PredictHighestPeak(const Eigen::MatrixXd& x) const {
+  const Mixture mix = PredictMixture(x);
+  Eigen::MatrixXd t(x.rows(), outputs_);
+  for (Eigen::Index i = 0; i < x.rows(); ++i) {
+    int best = 0;
+    double best_score = -INFINITY;
+    for (int j = 0; j < kernels_; ++j) {
+      // log(prior / sigma^c); ties keep the lower index, as the largest prior does.
+      const double score = std::log(mix.priors(i, j)) - double(outputs_) * std::log(mix.sigmas(i, j));
+      if (score > best_score) {
+        best_score = score;
+        best = j;
+      }
+    }
+    t.row(i) = mix.means[size_t(best)].row(i);
+  }
+  return t;
+}
+
 double Mdn::MeanNegLogLikelihood(const Eigen::MatrixXd& x, const Eigen::MatrixXd& t) const {
   if (x.rows() != t.rows()) Fail("MDN likelihood: {} input rows but {} target rows", x.rows(), t.rows());
   if (x.rows() == 0) Fail("MDN likelihood: no samples");

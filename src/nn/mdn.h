@@ -43,6 +43,11 @@ class Mdn {
   void Init(const Eigen::MatrixXd& standardized_targets, std::mt19937_64& rng);
   // Raw inputs (N x inputs) -> the mean of the most probable kernel (N x outputs).
   Eigen::MatrixXd PredictMostProbable(const Eigen::MatrixXd& x) const;
+  // Raw inputs -> the mean of the kernel with the largest prior / sigma^c
+  // (c = outputs): Bishop 1994, eq. 48, the kernel of highest density at its
+  // own centre, which for spherical kernels of different widths need not be
+  // the kernel of largest prior.
+  Eigen::MatrixXd PredictHighestPeak(const Eigen::MatrixXd& x) const;
   Mixture PredictMixture(const Eigen::MatrixXd& x) const;
   // Mean negative log-likelihood per sample on raw data (in standardised target space).
   double MeanNegLogLikelihood(const Eigen::MatrixXd& x, const Eigen::MatrixXd& t) const;

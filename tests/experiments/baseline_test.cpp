@@ -25,8 +25,8 @@ double Rms(const Eigen::MatrixXd& est, const Eigen::MatrixXd& t) {
 }
 
 TEST(Baselines, RegistryKnowsEveryMethod) {
-  const std::vector<std::string> want{"soft",       "sequence", "fallback", "oracle",
-                                      "global-mdn", "ridge",    "knn",      "mean-pose"};
+  const std::vector<std::string> want{"soft",   "sequence",   "fallback", "blend", "peak",
+                                      "oracle", "global-mdn", "ridge",    "knn",   "mean-pose"};
   EXPECT_EQ(BaselineNames(), want);
   for (const auto& n : want) EXPECT_EQ(MakeBaseline(n)->name(), n);
   EXPECT_THROW(MakeBaseline("svm"), Error);

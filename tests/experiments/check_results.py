@@ -15,8 +15,9 @@ import math
 import os
 import sys
 
-METHODS = ["action-tuned", "soft", "sequence", "fallback", "oracle", "global-mdn", "ridge", "knn", "mean-pose"]
-SELECTING = {"action-tuned", "soft", "sequence", "fallback", "oracle"}
+METHODS = ["action-tuned", "soft", "sequence", "fallback", "blend", "peak", "oracle", "global-mdn", "ridge", "knn",
+           "mean-pose"]
+SELECTING = {"action-tuned", "soft", "sequence", "fallback", "blend", "peak", "oracle"}
 ANGLES = 16
 TOL = 1e-4
 

@@ -105,6 +105,39 @@ TEST(Protocol, TestFramesComeOnlyFromTestActionsAndEachIsPredictedOncePerMethod)
   }
 }
 
+// blend mixes in a module of the same class at a neighbouring view: with one
+// view per class it is the action-tuned estimate (to the 1e-5 degrees by which
+// the bank's float path and the methods' double path differ), with several it
+// changes some estimates, and it never changes which module was selected.
+TEST(Protocol, BlendEqualsActionTunedWhereAClassHasOneView) {
+  const ProtocolFixture& f = SharedProtocolRuns();
+  int single = 0, several = 0;
+  for (size_t e = 0; e < f.specs.size(); ++e)
+    for (const auto& repeat : f.runs[e]) {
+      const MethodRun *tuned = nullptr, *blend = nullptr;
+      for (const MethodRun& run : repeat) {
+        if (run.method.method == "action-tuned" && run.method.preset == "best") tuned = &run;
+        if (run.method.method == "blend") blend = &run;
+      }
+      ASSERT_TRUE(tuned && blend) << f.specs[e].name;
+      ASSERT_EQ(tuned->predictions.size(), blend->predictions.size());
+      long differ = 0;
+      for (size_t k = 0; k < tuned->predictions.size(); ++k) {
+        EXPECT_EQ(tuned->predictions[k].selected_class, blend->predictions[k].selected_class);
+        differ += (tuned->predictions[k].estimate - blend->predictions[k].estimate).cwiseAbs().maxCoeff() > 1e-3;
+      }
+      if (f.specs[e].module_views.size() == 1) {
+        EXPECT_EQ(differ, 0) << f.specs[e].name;
+        ++single;
+      } else {
+        EXPECT_GT(differ, 0) << f.specs[e].name;
+        ++several;
+      }
+    }
+  EXPECT_GT(single, 0);
+  EXPECT_GT(several, 0);
+}
+
 TEST(Protocol, EselIsNullOnlyWhereTheOwnModuleDoesNotExist) {
   const ProtocolFixture& f = SharedProtocolRuns();
   for (size_t e = 0; e < f.specs.size(); ++e)
@@ -113,6 +146,7 @@ TEST(Protocol, EselIsNullOnlyWhereTheOwnModuleDoesNotExist) {
         SCOPED_TRACE(f.specs[e].name + " " + run.method.Label());
         const bool selects = run.method.method == "action-tuned" || run.method.method == "soft" ||
                              run.method.method == "sequence" || run.method.method == "fallback" ||
+                             run.method.method == "blend" || run.method.method == "peak" ||
                              run.method.method == "oracle";
         EXPECT_EQ(run.selects, selects);
         for (const auto& g : run.groups) {
@@ -246,6 +280,21 @@ TEST(Presets, AblationPresetsSwitchOffOneDepartureEach) {
   }
   EXPECT_EQ(BankPreset("no-mdn-linear-skip").mdn_skip, SkipPath::kNone);
   EXPECT_THROW(BankPreset("no-such-departure"), Error);
+}
+
+TEST(Presets, PaperPlusOneDepartureDiffersFromPaperInThatDepartureOnly) {
+  const BankTrainOptions best = BankPreset("best"), paper = BankPreset("paper");
+  for (const auto& kept : PaperDepartures()) {
+    const BankTrainOptions plus = BankPreset("paper+" + kept.name);
+    EXPECT_NE(DumpJson(plus.ToJson()), DumpJson(paper.ToJson())) << kept.name;
+    BankTrainOptions reverted = plus;
+    kept.revert(reverted);  // switching the kept one off again gives paper
+    EXPECT_EQ(DumpJson(reverted.ToJson()), DumpJson(paper.ToJson())) << kept.name;
+  }
+  EXPECT_EQ(BankPreset("paper+mdn-linear-skip").mdn_skip, best.mdn_skip);
+  EXPECT_THROW(BankPreset("paper+no-such-departure"), Error);
+  EXPECT_TRUE(IsBankPreset("paper+mdn-sigma-floor"));
+  EXPECT_FALSE(IsBankPreset("paper+"));
 }
 
 }  // namespace

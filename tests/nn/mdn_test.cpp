@@ -74,6 +74,35 @@ TEST(Mdn, NllIsATrueLikelihood) {
   EXPECT_NEAR(mdn.MeanNegLogLikelihood(x, t), expected, 1e-12);
 }
 
+TEST(Mdn, HighestPeakReadoutWeighsPriorAgainstWidth) {
+  // Two kernels, zero weights: kernel 0 has the larger prior (0.6, sigma 1),
+  // kernel 1 the narrower width (0.4, sigma 0.5). Largest prior picks kernel
+  // 0; eq. 48 scores log(0.6) - 2 log(1) = -0.51 against log(0.4) - 2 log(0.5)
+  // = 0.47 and picks kernel 1. With equal widths both pick kernel 0.
+  Mdn mdn(1, 2, 2, 2);
+  mdn.parameters().setZero();
+  double* b2 = mdn.parameters().data() + 2 * (1 + 1) + 8 * 2;
+  b2[0] = std::log(0.6);
+  b2[1] = std::log(0.4);
+  b2[2] = std::log(1.0 - mdn.sigma_floor());
+  b2[3] = std::log(0.5 - mdn.sigma_floor());
+  b2[4] = 1.0, b2[5] = 2.0;    // kernel 0's mean
+  b2[6] = -1.0, b2[7] = -3.0;  // kernel 1's mean
+  mdn.input_standardizer().Fit(Eigen::MatrixXd::Identity(2, 1));
+  mdn.target_standardizer().mean = Eigen::RowVectorXd::Zero(2);
+  mdn.target_standardizer().scale = Eigen::RowVectorXd::Ones(2);
+  const Eigen::MatrixXd x = Eigen::MatrixXd::Constant(3, 1, 0.2);
+  const Eigen::MatrixXd prior = mdn.PredictMostProbable(x), peak = mdn.PredictHighestPeak(x);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(prior(i, 0), 1.0, 1e-12);
+    EXPECT_NEAR(prior(i, 1), 2.0, 1e-12);
+    EXPECT_NEAR(peak(i, 0), -1.0, 1e-12);
+    EXPECT_NEAR(peak(i, 1), -3.0, 1e-12);
+  }
+  b2[3] = b2[2];
+  EXPECT_NEAR(mdn.PredictHighestPeak(x)(0, 0), 1.0, 1e-12);
+}
+
 TEST(Mdn, InitialMixtureIsTheFittedGmm) {
   std::mt19937_64 data_rng(8);
   Eigen::MatrixXd t(300, 2);
