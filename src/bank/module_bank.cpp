@@ -148,7 +148,20 @@ void ModuleBank::EstimateBlock(const uint8_t* images, int n, const EstimateOptio
   projector_.Project(frames, n, x, s.pixels);
   s.candidates.resize(n, m * kNumAngles);
   float* err = out->errors.data() + row0 * m;
-  groups_.Evaluate(x, n, s.candidates.data(), err, s.group);
+  if (options.readout == MdnReadout::kLargestPrior) {
+    groups_.Evaluate(x, n, s.candidates.data(), err, s.group);
+  } else {
+    const Eigen::MatrixXd xd =
+        Eigen::Map<const RowMatrixF>(x, n, out->features.cols()).cast<double>();
+    for (int j = 0; j < m; ++j) {
+      const Eigen::MatrixXd pose = ModuleCandidates(modules_[size_t(j)], xd, options.readout);
+      const Eigen::VectorXd e = (modules_[size_t(j)].forward.Predict(pose) - xd).rowwise().squaredNorm();
+      for (int i = 0; i < n; ++i) {
+        s.candidates.row(i).segment<kNumAngles>(j * kNumAngles) = pose.row(i).cast<float>();
+        err[size_t(i) * m + j] = float(e(i));
+      }
+    }
+  }
   for (int i = 0; i < n; ++i) {
     const float* e = err + size_t(i) * m;
     const int best = int(std::min_element(e, e + m) - e);  // first minimum on ties

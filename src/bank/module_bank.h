@@ -28,6 +28,10 @@ struct EstimateOptions {
   // The images have already been through the bank's normalisation (e.g. a
   // larger frame cropped and normalised by NormalizeFrame): not applied again.
   bool frames_normalized = false;
+  // Which kernel gives each module's candidate. kHighestPeak (Bishop's eq.
+  // 48) evaluates the modules' double-precision networks, slower than the
+  // default's float path.
+  MdnReadout readout = MdnReadout::kLargestPrior;
   bool IsValid(std::string* error) const;
 };
 

@@ -30,6 +30,7 @@ struct EstimateArgs {
   bool mixture = false;
   bool sequence = false;
   double sequence_view_cost = 4;
+  std::string readout = "prior";
 };
 
 struct Inputs {
@@ -117,6 +118,10 @@ void RunEstimate(const EstimateArgs& a) {
   if (a.soft > 0) {
     options.soft_combination = true;
     options.temperature = a.soft;
+  }
+  if (a.readout == "peak") {
+    if (a.sequence) Fail("--readout peak and --sequence: the sequence decoding reads the largest prior's kernel");
+    options.readout = MdnReadout::kHighestPeak;
   }
   Estimates e = bank.Estimate(in.pixels.data(), in.names.size(), options);
   std::optional<SequenceDecoding> decoded;
@@ -242,6 +247,12 @@ void AddEstimateCommand(CLI::App& app) {
   cmd->add_option("--sequence-view-cost", a->sequence_view_cost,
                   "With --sequence: the cost of a view step between frames, in units of the frames' median smallest "
                   "error (inf: the view of the first frame throughout)")
+      ->capture_default_str();
+  cmd->add_option("--readout", a->readout,
+                  "Each module's candidate: prior (the mean of the kernel of largest prior, the paper's) or peak "
+                  "(largest prior / sigma^16, Bishop 1994 eq. 48; double precision, slower; --json's SDs stay the "
+                  "largest prior's kernel's)")
+      ->check(CLI::IsMember({"prior", "peak"}))
       ->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)");
   cmd->callback([a] { RunEstimate(*a); });

@@ -134,6 +134,31 @@ TEST_F(BankTest, SoftCombinationLimits) {
   EXPECT_THROW(bank.Estimate(test.images.data(), 2, bad), Error);
 }
 
+// The eq. 48 read-out: each module's candidate is its MDN's highest-peak
+// kernel mean (plus skip path, clamped), the errors are its forward model's
+// on that candidate, and selection is the smallest error, as in the default.
+TEST_F(BankTest, HighestPeakReadoutSelectsAmongThePeakCandidates) {
+  const auto& test = problem_->test;
+  const ModuleBank& bank = problem_->bank;
+  EstimateOptions peak;
+  peak.readout = MdnReadout::kHighestPeak;
+  const int n = 30;
+  Estimates e = bank.Estimate(test.images.data(), n, peak);
+  const Eigen::MatrixXd x = e.features.cast<double>();
+  for (int j = 0; j < bank.num_modules(); ++j) {
+    const Module& m = bank.modules()[size_t(j)];
+    const Eigen::MatrixXd pose = ModuleCandidates(m, x, MdnReadout::kHighestPeak);
+    const Eigen::VectorXd err = (m.forward.Predict(pose) - x).rowwise().squaredNorm();
+    for (int i = 0; i < n; ++i) {
+      EXPECT_NEAR(e.errors(i, j), err(i), 1e-4 * std::max(1.0, err(i)));
+      if (e.selected[size_t(i)] == j) {
+        EXPECT_TRUE(e.angles.row(i).cast<double>().isApprox(pose.row(i), 1e-5)) << i;
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) EXPECT_FLOAT_EQ(e.errors(i, e.selected[size_t(i)]), e.errors.row(i).minCoeff());
+}
+
 void ExpectSameBytes(const Estimates& a, const Estimates& b, const std::string& what) {
   EXPECT_EQ(a.features, b.features) << what;
   EXPECT_EQ(a.errors, b.errors) << what;
