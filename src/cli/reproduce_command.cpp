@@ -390,7 +390,7 @@ void RunReproduce(const ReproduceArgs& a) {
   }
   nlohmann::json departures = nlohmann::json::array();
   for (const auto& d : PaperDepartures())
-    departures.push_back({{"name", d.name}, {"best", d.ours}, {"paper", d.paper}});
+    departures.push_back({{"name", d.name}, {"best", d.ours}, {"paper", d.paper}, {"in_paper", d.in_paper}});
   nlohmann::json j = {{"version", kVersion},   {"seed", a.seed},         {"seconds", seconds},
                       {"repeats", a.repeats},  {"quick", a.quick},       {"split", options.split.ToString()},
                       {"features", options.features}, {"components", options.components},
@@ -425,9 +425,9 @@ void AddReproduceCommand(CLI::App& app) {
   cmd->add_option("--methods", a->methods,
                   "Comma list of methods (default: all: action-tuned, soft, sequence, fallback, blend, peak, oracle, global-mdn, ridge, knn, mean-pose)");
   cmd->add_option("--preset", a->presets,
-                  "Comma list of presets of action-tuned: best, paper, no-<departure> (best with that one "
-                  "departure from the paper switched off), paper+<departure> (paper with that one switched on), or ablation "
-                  "(best, paper and every no-<departure>)")
+                  "Comma list of presets of action-tuned: best, paper, paper-strict (the MDN alone), no-<departure> "
+                  "(best with that one departure from the paper switched off), paper+<departure> (paper with that "
+                  "one switched on too), or ablation (best, paper, paper-strict and every no-<departure>)")
       ->capture_default_str();
   cmd->add_option("--experiments", a->experiments, "Comma list of experiments (default: all: DA-TEST, DV-TEST-1, DV-TEST-2, DV-TEST-2-JITTER, ANY-VIEW)");
   cmd->add_option("--split", a->split, "Actions per class for training/validation/test")->capture_default_str();

@@ -248,11 +248,13 @@ std::vector<std::string> WriteReport(const ReportContext& ctx, const std::vector
       "(one MDN on the pooled training frames, the same grid: no action tuning), `ridge` (one linear map on the "
       "pooled training frames, lambda chosen on validation), `knn` (k nearest training frames in feature space, k "
       "chosen on validation), `mean-pose` (the training mean).\n\n"
-      "Departures of preset `best` from the paper (all switched off in preset `paper`):\n\n",
+      "Departures of preset `best` from the paper (all switched off in preset `paper-strict`, all but the one "
+      "marked in preset `paper`):\n\n",
       kVersion, ctx.seed, ctx.quick ? "quick (one point per network, short training)" : "full", ctx.repeats,
       ctx.features, ctx.components, ProjectionKernelName(), ctx.seconds);
   for (const auto& d : PaperDepartures())
-    md += fmt::format("- `{}`: {} (paper: {})\n", d.name, d.ours, d.paper);
+    md += fmt::format("- `{}`{}: {} (paper: {})\n", d.name, d.in_paper ? " (kept in preset `paper`)" : "", d.ours,
+                      d.paper);
   md += "\n";
   for (const auto& d : datasets) {
     std::filesystem::create_directories(ctx.out / d.name);

@@ -24,14 +24,23 @@ const std::vector<PaperDeparture>& PaperDepartures() {
        [](BankTrainOptions& o) { o.mdn.validate_estimate = plain.validate_estimate; }},
       {"mdn-shared-input-scale", "one scale for all 30 MDN inputs (their relative variances kept)",
        "each input standardised on its own", [](BankTrainOptions& o) { o.mdn.shared_input_scale = plain.shared_input_scale; }},
+      {"mdn-shared-skip",
+       "the skip path fitted on the pooled training frames of all modules, each module's own ridge fit shrunk "
+       "towards it",
+       "each module's skip path fitted on its own frames only (the paper trains each module on its view's data only)",
+       [](BankTrainOptions& o) {
+         if (o.mdn_skip == SkipPath::kShared) o.mdn_skip = SkipPath::kModule;
+       }},
       {"mdn-linear-skip",
-       "inverse model with a linear skip path: a ridge map on the pooled training frames, corrected per module by "
-       "a ridge fit shrunk towards it; the MDN models what it leaves (early-stopping patience 50)",
+       "inverse model with a linear skip-layer path (a ridge map from the features to the pose) whose residual the "
+       "MDN models (early-stopping patience 50); kept in preset paper: the MDN alone on five training actions is "
+       "barely better than the mean pose",
        "the MDN alone (and the MDN's early-stopping patience back to 200 iterations)",
        [](BankTrainOptions& o) {
          o.mdn_skip = SkipPath::kNone;
          o.mdn.optimizer_options.patience = kLongMdnPatience;
-       }},
+       },
+       true},
       {"mdn-sigma-floor", "kernel widths floored at 0.3 (standardised target units)",
        "no floor beyond numerical safety (1e-3)", [](BankTrainOptions& o) { o.mdn.sigma_floor = plain.sigma_floor; }},
       {"frame-normalisation",
@@ -45,7 +54,7 @@ const std::vector<PaperDeparture>& PaperDepartures() {
 
 const std::vector<std::string>& BankPresetNames() {
   static const std::vector<std::string> names = [] {
-    std::vector<std::string> n{"best", "paper"};
+    std::vector<std::string> n{"best", "paper", "paper-strict"};
     for (const auto& d : PaperDepartures()) n.push_back("no-" + d.name);
     return n;
   }();
@@ -56,15 +65,16 @@ bool IsBankPreset(const std::string& name) {
   for (const auto& n : BankPresetNames())
     if (n == name) return true;
   for (const auto& d : PaperDepartures())
-    if (name == "paper+" + d.name) return true;
+    if (!d.in_paper && name == "paper+" + d.name) return true;
   return false;
 }
 
 BankTrainOptions BankPreset(const std::string& name) {
   BankTrainOptions o;
   if (name == "best") return o;
-  if (name == "paper") {
-    for (const auto& d : PaperDepartures()) d.revert(o);
+  if (name == "paper" || name == "paper-strict") {
+    for (const auto& d : PaperDepartures())
+      if (!d.in_paper || name == "paper-strict") d.revert(o);
     return o;
   }
   for (const auto& d : PaperDepartures())
@@ -73,9 +83,9 @@ BankTrainOptions BankPreset(const std::string& name) {
       return o;
     }
   for (const auto& kept : PaperDepartures())
-    if (name == "paper+" + kept.name) {
+    if (!kept.in_paper && name == "paper+" + kept.name) {
       for (const auto& d : PaperDepartures())
-        if (&d != &kept) d.revert(o);
+        if (&d != &kept && !d.in_paper) d.revert(o);
       return o;
     }
   Fail("unknown preset '{}' (known: {}, or paper+<departure>)", name, fmt::join(BankPresetNames(), ", "));

@@ -246,15 +246,30 @@ TEST(Protocol, OptionsAreChecked) {
   EXPECT_NE(why.find("no-such-method"), std::string::npos);
 }
 
-TEST(Presets, PaperSwitchesOffEveryDeparture) {
-  const BankTrainOptions best = BankPreset("best"), paper = BankPreset("paper");
+TEST(Presets, PaperSwitchesOffEveryDepartureButTheNamedOne) {
+  const BankTrainOptions best = BankPreset("best"), paper = BankPreset("paper"), strict = BankPreset("paper-strict");
   EXPECT_TRUE(best.select_mdn_by_estimate);
   EXPECT_FALSE(paper.select_mdn_by_estimate);
   EXPECT_FALSE(paper.mdn.validate_estimate);
   EXPECT_FALSE(paper.mdn.shared_input_scale);
   EXPECT_EQ(paper.mdn.sigma_floor, TrainOptions{}.sigma_floor);
   EXPECT_EQ(best.mdn_skip, SkipPath::kShared);
-  EXPECT_EQ(paper.mdn_skip, SkipPath::kNone);
+  // paper keeps the skip-layer path, each module's own; paper-strict is the MDN alone.
+  EXPECT_EQ(paper.mdn_skip, SkipPath::kModule);
+  EXPECT_EQ(paper.mdn.optimizer_options.patience, best.mdn.optimizer_options.patience);
+  EXPECT_EQ(strict.mdn_skip, SkipPath::kNone);
+  EXPECT_EQ(strict.mdn.optimizer_options.patience, kLongMdnPatience);
+  int kept = 0;
+  for (const auto& d : PaperDepartures()) {
+    kept += d.in_paper;
+    BankTrainOptions o = strict;
+    if (d.in_paper) continue;
+    d.revert(o);  // reverting a departure that paper-strict has off changes nothing
+    EXPECT_EQ(DumpJson(o.ToJson()), DumpJson(strict.ToJson())) << d.name;
+  }
+  EXPECT_EQ(kept, 1);
+  EXPECT_EQ(strict.select_mdn_by_estimate, paper.select_mdn_by_estimate);
+  EXPECT_EQ(strict.mdn.sigma_floor, paper.mdn.sigma_floor);
   // The grid is the paper's in both.
   EXPECT_EQ(paper.mdn_hidden, best.mdn_hidden);
   EXPECT_EQ(paper.mdn_kernels, best.mdn_kernels);
@@ -285,13 +300,18 @@ TEST(Presets, AblationPresetsSwitchOffOneDepartureEach) {
 TEST(Presets, PaperPlusOneDepartureDiffersFromPaperInThatDepartureOnly) {
   const BankTrainOptions best = BankPreset("best"), paper = BankPreset("paper");
   for (const auto& kept : PaperDepartures()) {
+    if (kept.in_paper) {
+      EXPECT_FALSE(IsBankPreset("paper+" + kept.name)) << kept.name;
+      EXPECT_THROW(BankPreset("paper+" + kept.name), Error);
+      continue;
+    }
     const BankTrainOptions plus = BankPreset("paper+" + kept.name);
     EXPECT_NE(DumpJson(plus.ToJson()), DumpJson(paper.ToJson())) << kept.name;
     BankTrainOptions reverted = plus;
     kept.revert(reverted);  // switching the kept one off again gives paper
     EXPECT_EQ(DumpJson(reverted.ToJson()), DumpJson(paper.ToJson())) << kept.name;
   }
-  EXPECT_EQ(BankPreset("paper+mdn-linear-skip").mdn_skip, best.mdn_skip);
+  EXPECT_EQ(BankPreset("paper+mdn-shared-skip").mdn_skip, best.mdn_skip);
   EXPECT_THROW(BankPreset("paper+no-such-departure"), Error);
   EXPECT_TRUE(IsBankPreset("paper+mdn-sigma-floor"));
   EXPECT_FALSE(IsBankPreset("paper+"));
