@@ -298,15 +298,17 @@ grasptune_module(dataset DEPS gt_grasp gt_render hdf5::hdf5 ZLIB::ZLIB)
 grasptune_module(features DEPS gt_util gt_nn)
 grasptune_module(nn DEPS gt_util)
 grasptune_module(bank DEPS gt_features gt_nn)
-grasptune_module(experiments DEPS gt_bank gt_dataset)
-grasptune_module(cli GLUE DEPS gt_experiments CLI11::CLI11)
+grasptune_module(model DEPS gt_bank)
+grasptune_module(experiments DEPS gt_model gt_dataset)
+grasptune_module(reproduce DEPS gt_experiments)
+grasptune_module(cli GLUE DEPS gt_reproduce CLI11::CLI11)
 if(GRASPTUNE_TESTS)
   # The helper program of tests/util/isolated_call_test.cpp; the tests that
   # read data set files need the real one.
   add_executable(test_isolated_helper tests/util/isolated_helper_program.cpp)
   target_link_libraries(test_isolated_helper PRIVATE gt_util grasptune_warnings)
   add_dependencies(test_util test_isolated_helper)
-  foreach(t test_dataset test_experiments test_cli)
+  foreach(t test_dataset test_experiments test_reproduce test_cli)
     add_dependencies(${t} grasptune-isolated-read)
   endforeach()
 endif()
@@ -335,7 +337,7 @@ function(grasptune_whole_archives target)
   add_dependencies(${target} ${ARGN})
 endfunction()
 add_library(grasptune_inference SHARED src/api/model_api.cpp $<TARGET_OBJECTS:gt_cpu_check_library>)
-grasptune_whole_archives(grasptune_inference gt_util gt_nn gt_features gt_bank)
+grasptune_whole_archives(grasptune_inference gt_util gt_nn gt_features gt_bank gt_model)
 # Only angles.o (the joint names) is taken from the hand's archive; so that it
 # stays an object of its own, it is never batched into a unity source.
 set_source_files_properties(src/hand/angles.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
@@ -344,7 +346,7 @@ add_dependencies(grasptune_inference gt_hand)
 target_link_libraries(grasptune_inference PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt PNG::PNG
                       OpenMP::OpenMP_CXX grasptune_warnings)
 add_library(grasptune_library SHARED src/api/full_api.cpp)
-grasptune_whole_archives(grasptune_library gt_hand gt_grasp gt_render gt_dataset gt_experiments)
+grasptune_whole_archives(grasptune_library gt_hand gt_grasp gt_render gt_dataset gt_experiments gt_reproduce)
 target_link_libraries(grasptune_library PUBLIC grasptune_inference
                       PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt PNG::PNG OpenMP::OpenMP_CXX
                               TinyGLTF::TinyGLTF hdf5::hdf5 ZLIB::ZLIB grasptune_warnings)

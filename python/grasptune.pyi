@@ -1,6 +1,6 @@
 # Type stubs of the grasptune extension module (python/*.cpp).
 from os import PathLike
-from typing import Any, Sequence
+from typing import Any, Callable, Sequence
 
 import numpy as np
 import numpy.typing as npt
@@ -91,12 +91,16 @@ class Estimate:
     def mixture_means(self) -> npt.NDArray[np.float32] | None: ...  # (N, K, 16)
     @property
     def mixture_sds(self) -> npt.NDArray[np.float32] | None: ...  # (N, K, 16)
+    @property
+    def frame_box(self) -> npt.NDArray[np.int32] | None: ...  # (N, 4) x, y, width, height where the model normalises
 
 class Model:
-    # images: (N, H, W) or (H, W) of the model's size. A model trained with
-    # image normalisation (preset best) brings each to its canonical framing
-    # and intensity first, exactly as `grasptune estimate` and the C++ API do;
-    # an image without a hand region (or with two) raises ValueError naming it.
+    # images: (N, H, W) or (H, W) of any size, read as `grasptune estimate`
+    # and the C++ API read a PNG: a model trained with image normalisation
+    # (preset best) finds the hand in each and brings it to its canonical
+    # framing and intensity (Estimate.frame_box: where it was); an image
+    # without a hand region (or with two) raises ValueError naming it. A model
+    # without normalisation fits each image to image_size.
     def estimate(
         self,
         images: npt.NDArray[np.uint8] | npt.NDArray[np.floating],
@@ -159,6 +163,7 @@ def train(
     mlp_hidden: Sequence[int] | None = None,
     mdn_optimizer: str | None = None,
     mdn_select: str | None = None,
+    mdn_skip: str | None = None,
     mdn_iterations: int | None = None,
     mlp_iterations: int | None = None,
     mdn_patience: int | None = None,
@@ -177,3 +182,33 @@ def evaluate(
 ) -> dict[str, Any]: ...  # what `grasptune eval --json` writes
 def read_png(path: _Path, *, size: tuple[int, int] | None = None) -> npt.NDArray[np.uint8]: ...  # (H, W)
 
+# The paper's experiments as `grasptune reproduce` runs them, option for
+# option, writing the same files into `out`; returns results.json as a dict.
+# progress(kind, text, done, total): kind is "generating", "dataset",
+# "status", "repeat_done" or "warning"; an exception it raises (or Ctrl-C)
+# cancels the run after the current step, keeping finished runs in `cache`.
+def reproduce(
+    out: _Path = "out",
+    *,
+    cache: _Path = "cache",
+    datasets: Sequence[str] | None = None,
+    methods: Sequence[str] | None = None,
+    presets: Sequence[str] = ("best", "paper"),
+    experiments: Sequence[str] | None = None,
+    views: Sequence[float] | None = None,
+    split: tuple[int, int, int] = (5, 5, 10),
+    seed: int = 1,
+    repeats: int = 5,
+    actions: int = 0,
+    frames: int = 0,
+    components: int = 30,
+    features: str = "pca",
+    hand: str | None = None,
+    grasp_table: str | None = None,
+    scatter: str = "synergy",
+    threads: int = 0,
+    quick: bool = False,
+    fresh: bool = False,
+    robust: bool = True,
+    progress: Callable[[str, str, int, int], None] | None = None,
+) -> dict[str, Any]: ...

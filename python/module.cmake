@@ -20,7 +20,7 @@ file(GLOB py_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/*.cpp)
 pybind11_add_module(grasptune_python NO_EXTRAS ${py_srcs})
 grasptune_glue_code(grasptune_python NO_PCH)
 set_target_properties(grasptune_python PROPERTIES OUTPUT_NAME grasptune LIBRARY_OUTPUT_DIRECTORY ${GT_PYTHON_DIR})
-target_link_libraries(grasptune_python PRIVATE gt_experiments gt_cpu_check_library grasptune_warnings)
+target_link_libraries(grasptune_python PRIVATE gt_reproduce gt_cpu_check_library grasptune_warnings)
 add_dependencies(grasptune_python grasptune-isolated-read)
 add_custom_command(TARGET grasptune_python POST_BUILD
                    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_LIST_DIR}/grasptune.pyi

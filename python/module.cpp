@@ -29,6 +29,7 @@ PYBIND11_MODULE(grasptune, m) {
   BindDataset(m);
   BindModel(m);
   BindImage(m);
+  BindReproduce(m);
 }
 
 }  // namespace grasptune::python

@@ -75,5 +75,6 @@ class Progress {
 void BindDataset(py::module_& m);
 void BindModel(py::module_& m);
 void BindImage(py::module_& m);
+void BindReproduce(py::module_& m);
 
 }  // namespace grasptune::python

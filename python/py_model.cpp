@@ -2,19 +2,18 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <array>
 #include <variant>
 
 #include <nlohmann/json.hpp>
 
-#include "bank/sequence_decoding.h"
 #include "bank/bank_description.h"
 #include "bank/module_bank.h"
-#include "bank/uncertainty.h"
 #include "experiments/bank_builder.h"
-#include "experiments/presets.h"
+#include "experiments/train_request.h"
+#include "model/trained_model.h"
 #include "experiments/results_files.h"
 #include "hand/angles.h"
-#include "nn/optimizer.h"
 #include "py_common.h"
 #include "py_dataset.h"
 #include "util/json_text.h"
@@ -24,22 +23,12 @@ namespace {
 
 py::object JsonToPython(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(DumpJson(j)); }
 
+// A model as every caller holds it (model/trained_model.h).
 struct PyModel {
-  ModuleBank bank;
-  int width = 0, height = 0;
-  std::string source;  // the file it was read from, or "<trained>"
+  TrainedModel model;
 };
 
-PyModel Wrap(ModuleBank bank, const std::string& source) {
-  PyModel m{std::move(bank), 0, 0, source};
-  // As `grasptune estimate`: the image size the bank records.
-  m.width = m.bank.info().value("image_width", 98);
-  m.height = m.bank.info().value("image_height", 135);
-  if (m.width * m.height != m.bank.pixels())
-    Fail("model '{}' records {}x{} images but its extractor reads {} pixels", source, m.width, m.height,
-         m.bank.pixels());
-  return m;
-}
+PyModel Wrap(ModuleBank bank, const std::string& source) { return {WrapTrainedModel(std::move(bank), source)}; }
 
 // The result of Model.estimate: numpy arrays owning their memory.
 struct PyEstimate {
@@ -47,6 +36,7 @@ struct PyEstimate {
   py::array_t<int32_t> grasp_class, module;
   std::vector<std::string> class_names, module_labels;
   py::object mixture_priors = py::none(), mixture_means = py::none(), mixture_sds = py::none();
+  py::object frame_box = py::none();
 };
 
 template <typename T>
@@ -56,16 +46,16 @@ py::array_t<T> Copy(const T* data, std::vector<py::ssize_t> shape) {
   return a;
 }
 
-PyEstimate Estimate(const PyModel& m, py::array images, std::optional<double> soft, int threads, bool mixture,
+PyEstimate Estimate(const PyModel& pm, py::array images, std::optional<double> soft, int threads, bool mixture,
                     std::optional<double> sequence) {
+  const TrainedModel& m = pm.model;
   const char kind = images.dtype().kind();
   const bool is_uint8 = kind == 'u' && images.itemsize() == 1;
   if (!is_uint8 && kind != 'f')
-    Fail("estimate: images must be uint8 or float (values in [0, 1]) (N, {}, {}) or ({}, {}), got dtype {}",
-         m.height, m.width, m.height, m.width, std::string(py::str(images.dtype())));
+    Fail("estimate: images must be uint8 or float (values in [0, 1]) (N, H, W) or (H, W), got dtype {}",
+         std::string(py::str(images.dtype())));
   if (images.ndim() != 2 && images.ndim() != 3)
-    Fail("estimate: images must have shape (N, {}, {}) or ({}, {}), got {} dimensions", m.height, m.width,
-         m.height, m.width, images.ndim());
+    Fail("estimate: images must have shape (N, H, W) or (H, W), got {} dimensions", images.ndim());
   py::array_t<uint8_t, py::array::c_style> img;
   if (is_uint8) {
     img = py::array_t<uint8_t, py::array::c_style>::ensure(images);
@@ -86,32 +76,27 @@ PyEstimate Estimate(const PyModel& m, py::array images, std::optional<double> so
   }
   const int h = int(img.shape(img.ndim() - 2)), w = int(img.shape(img.ndim() - 1));
   const size_t n = img.ndim() == 3 ? size_t(img.shape(0)) : 1;
-  // The command line's message for a PNG of the wrong size.
-  if (w != m.width || h != m.height)
-    Fail("input '{}' is {}x{}, the model was trained on {}x{} images", "images", w, h, m.width, m.height);
-  EstimateOptions options;
-  options.threads = threads;
-  if (soft) {
-    if (!(*soft > 0)) Fail("estimate: soft must be a positive temperature, got {}", *soft);
-    options.soft_combination = true;
-    options.temperature = *soft;
-  }
-  if (sequence && soft) Fail("estimate: sequence and soft: choose one way of combining the modules");
-  std::string why;
-  if (!options.IsValid(&why)) Fail("estimate: {}", why);
-  Estimates e;
-  EstimateUncertainty u;
+  if (w < 1 || h < 1) Fail("estimate: images of {}x{} pixels", w, h);
+  ModelEstimateRequest request;
+  request.soft = soft;
+  request.sequence_view_cost = sequence;
+  request.threads = threads;
+  request.mixture = mixture;
+  ModelEstimate got;
+  ModelFrames frames = NoFrames(m);
   {
     py::gil_scoped_release release;
-    e = m.bank.Estimate(img.data(), n, options);
-    if (sequence) {
-      SequenceOptions so;
-      so.error_scale = 0;  // from the sequence itself
-      so.view_step_cost = *sequence;
-      DecodeEstimatesAsSequence(m.bank, so, &e);
+    // As `grasptune estimate` reads a frame: a model that normalises finds
+    // the hand in a frame of any size; another fits it to its size.
+    GrayImage g(w, h);
+    for (size_t i = 0; i < n; ++i) {
+      std::copy_n(img.data() + i * g.pixels.size(), g.pixels.size(), g.pixels.data());
+      AddFrame(m, g, img.ndim() == 2 ? std::string("images") : fmt::format("images[{}]", i), &frames);
     }
-    u = ComputeUncertainty(m.bank, e, mixture);
+    got = EstimateFrames(m, frames, request);
   }
+  const Estimates& e = got.estimates;
+  const EstimateUncertainty& u = got.uncertainty;
   PyEstimate out;
   const auto rows = py::ssize_t(n);
   const int modules = m.bank.num_modules();
@@ -119,8 +104,8 @@ PyEstimate Estimate(const PyModel& m, py::array images, std::optional<double> so
   out.errors = Copy(e.errors.data(), {rows, py::ssize_t(modules)});
   out.angle_sd = Copy(u.kernel_sd.data(), {rows, kNumAngles});
   out.mixture_sd = Copy(u.mixture_sd.data(), {rows, kNumAngles});
-  out.class_names = BankClasses(m.bank);
-  for (const Module& mod : m.bank.modules()) out.module_labels.push_back(mod.key.Label());
+  out.class_names = m.Classes();
+  out.module_labels = m.ModuleLabels();
   out.grasp_class = py::array_t<int32_t>(rows);
   out.module = py::array_t<int32_t>(rows);
   out.view = py::array_t<float>(rows);
@@ -132,6 +117,14 @@ PyEstimate Estimate(const PyModel& m, py::array images, std::optional<double> so
     out.module.mutable_at(i) = e.selected[i];
     out.view.mutable_at(i) = float(k.azimuth_deg);
     out.elevation.mutable_at(i) = float(k.elevation_deg);
+  }
+  if (m.bank.normalizer().enabled()) {
+    py::array_t<int32_t> box({rows, py::ssize_t(4)});
+    for (size_t i = 0; i < n; ++i) {
+      const Framing& f = *frames.framing[i];
+      for (int j = 0; j < 4; ++j) box.mutable_at(i, j) = std::array{f.box_x, f.box_y, f.box_w, f.box_h}[size_t(j)];
+    }
+    out.frame_box = box;
   }
   if (mixture) {
     const auto k = py::ssize_t(u.max_kernels);
@@ -174,46 +167,47 @@ void BindModel(py::module_& m) {
       .def_readonly("mixture_priors", &PyEstimate::mixture_priors,
                     "(N, K) float32 with mixture=True (zero for kernels a smaller module lacks), else None")
       .def_readonly("mixture_means", &PyEstimate::mixture_means, "(N, K, 16) float32 with mixture=True, else None")
-      .def_readonly("mixture_sds", &PyEstimate::mixture_sds, "(N, K, 16) float32 with mixture=True, else None");
+      .def_readonly("mixture_sds", &PyEstimate::mixture_sds, "(N, K, 16) float32 with mixture=True, else None")
+      .def_readonly("frame_box", &PyEstimate::frame_box,
+                    "(N, 4) int32 (x, y, width, height) of the hand's box in each image as given, where the model\n"
+                    "normalises its frames (as `estimate --json` frame_box), else None");
 
   py::class_<PyModel>(m, "Model", "A trained module bank (the command line's model file).")
       .def("estimate", &Estimate, py::arg("images"), py::kw_only(), py::arg("soft") = py::none(),
            py::arg("threads") = 0, py::arg("mixture") = false, py::arg("sequence") = py::none(),
-           "Estimates images of the model's size, (N, H, W) or one (H, W): uint8, or float with values in [0, 1] (rounded to 8-bit levels). "
+           "Estimates images (N, H, W) or one (H, W): uint8, or float with values in [0, 1] (rounded to 8-bit levels), "
+           "read as `grasptune estimate` reads a PNG: a model that normalises finds the hand in an image of any size "
+           "(frame_box), another fits it to image_size. "
            "sequence=C decodes the N images, in order, as one action (one class, a view that moves at most to a "
            "neighbouring module's per frame at cost C; as `estimate --sequence --sequence-view-cost C`).")
       .def(
           "save",
           [](const PyModel& model, const std::filesystem::path& path) {
             py::gil_scoped_release release;
-            OnFile(path, false, [&] { model.bank.Save(path); });
+            OnFile(path, false, [&] { model.model.bank.Save(path); });
           },
           py::arg("path"), "Writes the model file (atomically), as `grasptune train -o`.")
-      .def_property_readonly("source", [](const PyModel& model) { return model.source; })
-      .def_property_readonly("image_size", [](const PyModel& model) { return std::pair(model.width, model.height); })
-      .def_property_readonly("class_names", [](const PyModel& model) { return BankClasses(model.bank); })
-      .def_property_readonly("views", [](const PyModel& model) { return BankViews(model.bank); })
+      .def_property_readonly("source", [](const PyModel& model) { return model.model.source; })
+      .def_property_readonly("image_size", [](const PyModel& model) { return std::pair(model.model.width(), model.model.height()); })
+      .def_property_readonly("class_names", [](const PyModel& model) { return model.model.Classes(); })
+      .def_property_readonly("views", [](const PyModel& model) { return model.model.Views(); })
       .def_property_readonly("module_labels",
-                             [](const PyModel& model) {
-                               std::vector<std::string> labels;
-                               for (const Module& mod : model.bank.modules()) labels.push_back(mod.key.Label());
-                               return labels;
-                             })
-      .def_property_readonly("info", [](const PyModel& model) { return JsonToPython(DescribeBank(model.bank)); },
+                             [](const PyModel& model) { return model.model.ModuleLabels(); })
+      .def_property_readonly("info", [](const PyModel& model) { return JsonToPython(DescribeBank(model.model.bank)); },
                              "What `grasptune info --json` prints: modules, grids, summaries, features, split.")
-      .def("describe", [](const PyModel& model) { return DescribeBankText(model.bank, model.source); },
+      .def("describe", [](const PyModel& model) { return DescribeBankText(model.model.bank, model.model.source); },
            "What `grasptune info` prints.")
       .def("__repr__", [](const PyModel& model) {
-        return fmt::format("<grasptune.Model {} modules, {} {} features, {}x{} images>", model.bank.num_modules(),
-                           model.bank.extractor().output_dim(), model.bank.extractor().name(), model.width,
-                           model.height);
+        return fmt::format("<grasptune.Model {} modules, {} {} features, {}x{} images>", model.model.bank.num_modules(),
+                           model.model.bank.extractor().output_dim(), model.model.bank.extractor().name(),
+                           model.model.width(), model.model.height());
       });
 
   m.def(
       "load_model",
       [](const std::filesystem::path& path) {
         py::gil_scoped_release release;
-        return OnFile(path, true, [&] { return Wrap(ModuleBank::Load(path), path.string()); });
+        return OnFile(path, true, [&] { return PyModel{LoadTrainedModel(path)}; });
       },
       py::arg("path"), "Reads a model file written by `grasptune train` or Model.save.");
 
@@ -235,9 +229,9 @@ void BindModel(py::module_& m) {
         nlohmann::json j;
         {
           py::gil_scoped_release release;
-          const Evaluation ev = EvaluateBank(model.bank, data.data, data.source, BankClasses(model.bank),
-                                             views ? *views : BankViews(model.bank), options);
-          j = EvaluationToJson(ev, model.source, data.source, paper.value_or(""), soft.value_or(0));
+          const Evaluation ev = EvaluateBank(model.model.bank, data.data, data.source, model.model.Classes(),
+                                             views ? *views : model.model.Views(), options);
+          j = EvaluationToJson(ev, model.model.source, data.source, paper.value_or(""), soft.value_or(0));
         }
         return JsonToPython(j);
       },
@@ -254,36 +248,32 @@ void BindModel(py::module_& m) {
          int components, const std::string& features, const std::string& preset, bool quick, int threads,
          std::optional<std::vector<int>> mdn_hidden, std::optional<std::vector<int>> mdn_kernels,
          std::optional<std::vector<int>> mlp_hidden, std::optional<std::string> mdn_optimizer,
-         std::optional<std::string> mdn_select, std::optional<int> mdn_iterations,
+         std::optional<std::string> mdn_select, std::optional<std::string> mdn_skip, std::optional<int> mdn_iterations,
          std::optional<int> mlp_iterations, std::optional<int> mdn_patience, std::optional<int> mlp_patience,
          bool progress) {
-        // As `grasptune train`, option for option.
-        BankSpec spec;
-        spec.classes = classes ? *classes : data.data.class_names;
-        spec.views = views;
-        spec.elevation = elevation;
-        spec.split = SplitFrom(split);
-        spec.seed = seed;
-        spec.components = components;
-        spec.features = features;
-        spec.train = BankPreset(preset);
-        spec.train.threads = threads;
-        if (quick) spec.train.UseQuickGrid();
-        if (mdn_iterations) spec.train.mdn.optimizer_options.max_iterations = *mdn_iterations;
-        if (mlp_iterations) spec.train.mlp.optimizer_options.max_iterations = *mlp_iterations;
-        if (mdn_hidden) spec.train.mdn_hidden = *mdn_hidden;
-        if (mdn_kernels) spec.train.mdn_kernels = *mdn_kernels;
-        if (mlp_hidden) spec.train.mlp_hidden = *mlp_hidden;
-        if (mdn_optimizer) spec.train.mdn.optimizer = StringToOptimizerType(*mdn_optimizer);
-        if (mdn_patience) spec.train.mdn.optimizer_options.patience = *mdn_patience;
-        if (mlp_patience) spec.train.mlp.optimizer_options.patience = *mlp_patience;
-        if (mdn_select) {
-          if (*mdn_select != "estimate" && *mdn_select != "likelihood")
-            Fail("mdn_select: expected 'estimate' or 'likelihood', got '{}'", *mdn_select);
-          spec.train.select_mdn_by_estimate = *mdn_select == "estimate";
-        }
-        std::string why;
-        if (!spec.IsValid(&why)) Fail("train: {}", why);
+        // As `grasptune train`, option for option (experiments/train_request.h).
+        TrainRequest r;
+        r.classes = classes ? *classes : data.data.class_names;
+        r.views = views;
+        r.elevation = elevation;
+        r.split = SplitFrom(split);
+        r.seed = seed;
+        r.components = components;
+        r.features = features;
+        r.preset = preset;
+        r.quick = quick;
+        r.threads = threads;
+        r.mdn_hidden = mdn_hidden.value_or(std::vector<int>{});
+        r.mdn_kernels = mdn_kernels.value_or(std::vector<int>{});
+        r.mlp_hidden = mlp_hidden.value_or(std::vector<int>{});
+        r.mdn_optimizer = mdn_optimizer.value_or("");
+        r.mdn_select = mdn_select.value_or("");
+        r.mdn_skip = mdn_skip.value_or("");
+        r.mdn_iterations = mdn_iterations.value_or(-1);
+        r.mlp_iterations = mlp_iterations.value_or(-1);
+        r.mdn_patience = mdn_patience.value_or(-1);
+        r.mlp_patience = mlp_patience.value_or(-1);
+        const BankSpec spec = ToBankSpec(r);
         const long jobs = long(spec.classes.size() * spec.views.size()) *
                           long(spec.train.mdn_hidden.size() * spec.train.mdn_kernels.size() +
                                spec.train.mlp_hidden.size());
@@ -298,7 +288,7 @@ void BindModel(py::module_& m) {
       py::arg("split") = std::tuple<int, int, int>{5, 5, 10}, py::arg("seed") = 1, py::arg("components") = 30,
       py::arg("features") = "pca", py::arg("preset") = "best", py::arg("quick") = false, py::arg("threads") = 0,
       py::arg("mdn_hidden") = py::none(), py::arg("mdn_kernels") = py::none(), py::arg("mlp_hidden") = py::none(),
-      py::arg("mdn_optimizer") = py::none(), py::arg("mdn_select") = py::none(),
+      py::arg("mdn_optimizer") = py::none(), py::arg("mdn_select") = py::none(), py::arg("mdn_skip") = py::none(),
       py::arg("mdn_iterations") = py::none(), py::arg("mlp_iterations") = py::none(),
       py::arg("mdn_patience") = py::none(), py::arg("mlp_patience") = py::none(), py::arg("progress") = true,
       "Trains a module bank on the data set, as `grasptune train` (classes default to the data set's).");

@@ -26,6 +26,7 @@ std::vector<std::string> JointNames();  // the 16 angles, in the order of every 
 struct EstimateSettings {
   double soft_temperature = 0;  // > 0: softmax(-err / T) combination of every module
   int threads = 0;              // 0: all cores
+  bool mixture = false;         // also the selected module's whole mixture (EstimateResult::mixture_*)
 };
 
 struct EstimateResult {
@@ -37,6 +38,15 @@ struct EstimateResult {
   std::vector<int> module;        // size: index of the selected module
   std::vector<std::string> grasp_class;  // size: its class
   std::vector<double> view_azimuth_deg, view_elevation_deg;  // size: its view
+  // With EstimateSettings::mixture: the selected module's kernels, padded to
+  // mixture_kernels per image with zero priors (a smaller module has fewer).
+  int mixture_kernels = 0;
+  std::vector<float> mixture_priors;  // size x mixture_kernels
+  std::vector<float> mixture_means;   // size x mixture_kernels x 16, degrees
+  std::vector<float> mixture_sds;     // size x mixture_kernels x 16, degrees
+  // Where the model normalises its frames: size x 4, the hand's box (x, y,
+  // width, height) in each image as given; empty otherwise.
+  std::vector<int> frame_box;
 };
 
 // A trained module bank (the command line's model file).
@@ -47,6 +57,8 @@ class Model {
   int image_width() const;
   int image_height() const;
   std::vector<std::string> module_labels() const;  // "PG@-20", ...
+  std::vector<std::string> classes() const;        // grasp classes of its modules, in module order
+  std::vector<double> views() const;               // module azimuths (degrees), ascending
   // What `grasptune info --json` prints.
   std::string DescribeJson() const;
   // n 8-bit gray images of image_width() x image_height(), row-major, one after another.
@@ -54,6 +66,10 @@ class Model {
   // to its canonical framing and intensity, as training did; an image with no
   // hand region (or two) is an Error naming its index.
   EstimateResult Estimate(const std::uint8_t* images, std::size_t n, const EstimateSettings& settings = {}) const;
+  // PNG files of any size and format, read as `grasptune estimate` reads them:
+  // a model with normalisation finds the hand in each (frame_box); another
+  // fits it to its size keeping the aspect ratio. Errors name the file.
+  EstimateResult EstimatePngs(const std::vector<std::string>& paths, const EstimateSettings& settings = {}) const;
 
   Model(Model&&) noexcept;
   Model& operator=(Model&&) noexcept;

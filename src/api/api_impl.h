@@ -4,7 +4,7 @@
 #include <string>
 #include <utility>
 
-#include "bank/module_bank.h"
+#include "model/trained_model.h"
 #include "cpu_baseline_check.h"
 #include "grasptune/model.h"
 #include "util/error.h"
@@ -12,13 +12,8 @@
 namespace grasptune::api {
 
 struct Model::Impl {
-  ModuleBank bank;
-  int width = 0, height = 0;
+  TrainedModel model;  // as the command line and the Python module hold it
 };
-
-// The model's image size as `grasptune estimate` reads it; throws
-// grasptune::Error naming `source` when it disagrees with the extractor.
-Model WrapBank(ModuleBank bank, const std::string& source);
 
 // Runs `f`, turning grasptune's internal Error into the public one; on a CPU
 // below the baseline runs nothing and throws the check's message

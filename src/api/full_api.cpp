@@ -7,6 +7,7 @@
 #include "experiments/bank_builder.h"
 #include "experiments/experiment.h"
 #include "experiments/presets.h"
+#include "experiments/train_request.h"
 #include "grasp/grasp_table_json.h"
 #include "grasptune/grasptune.h"
 
@@ -44,21 +45,19 @@ DataSet Wrap(Dataset data, std::string source) {
 }
 
 BankSpec SpecFrom(const TrainSettings& s) {
-  BankSpec spec;
-  spec.classes = s.classes;
-  spec.views = s.views;
-  spec.split.train = s.split_train;
-  spec.split.validation = s.split_validation;
-  spec.split.test = s.split_test;
-  spec.seed = s.seed;
-  spec.components = s.components;
-  spec.features = s.features;
-  spec.train = BankPreset(s.preset);
-  spec.train.threads = s.threads;
-  if (s.quick) spec.train.UseQuickGrid();
-  std::string why;
-  if (!spec.IsValid(&why)) Fail("train: {}", why);
-  return spec;
+  TrainRequest r;
+  r.classes = s.classes;
+  r.views = s.views;
+  r.split.train = s.split_train;
+  r.split.validation = s.split_validation;
+  r.split.test = s.split_test;
+  r.seed = s.seed;
+  r.components = s.components;
+  r.features = s.features;
+  r.preset = s.preset;
+  r.quick = s.quick;
+  r.threads = s.threads;
+  return ToBankSpec(r);
 }
 
 }  // namespace
@@ -93,7 +92,8 @@ void WriteDataSet(const std::string& path, const DataSet& data) {
 Model Train(const DataSet& data, const TrainSettings& settings) {
   return Translate([&] {
     const BankSpec spec = SpecFrom(settings);
-    return WrapBank(BuildBank(data.impl().data, data.impl().source, spec), "<trained>");
+    return Model(std::make_unique<Model::Impl>(
+        Model::Impl{WrapTrainedModel(BuildBank(data.impl().data, data.impl().source, spec), "<trained>")}));
   });
 }
 

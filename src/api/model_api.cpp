@@ -3,7 +3,7 @@
 
 #include "api/api_impl.h"
 #include "bank/bank_description.h"
-#include "bank/uncertainty.h"
+#include "util/image.h"
 #include "hand/angles.h"
 #include "util/json_text.h"
 #include "util/version.h"
@@ -18,70 +18,89 @@ std::vector<std::string> JointNames() {
   return names;
 }
 
+namespace {
+
+ModelEstimateRequest RequestOf(const EstimateSettings& settings) {
+  ModelEstimateRequest r;
+  if (settings.soft_temperature != 0) r.soft = settings.soft_temperature;
+  r.threads = settings.threads;
+  r.mixture = settings.mixture;
+  return r;
+}
+
+EstimateResult ToResult(const TrainedModel& model, const ModelFrames& frames, const ModelEstimate& got) {
+  const ModuleBank& bank = model.bank;
+  const Estimates& e = got.estimates;
+  const EstimateUncertainty& u = got.uncertainty;
+  EstimateResult r;
+  r.size = e.size();
+  r.modules = bank.num_modules();
+  r.angles.assign(e.angles.data(), e.angles.data() + e.angles.size());
+  r.angle_sd.assign(u.kernel_sd.data(), u.kernel_sd.data() + u.kernel_sd.size());
+  r.mixture_sd.assign(u.mixture_sd.data(), u.mixture_sd.data() + u.mixture_sd.size());
+  r.errors.assign(e.errors.data(), e.errors.data() + e.errors.size());
+  r.module = e.selected;
+  for (int s : e.selected) {
+    const ModuleKey& k = bank.modules()[s].key;
+    r.grasp_class.push_back(k.grasp_class);
+    r.view_azimuth_deg.push_back(k.azimuth_deg);
+    r.view_elevation_deg.push_back(k.elevation_deg);
+  }
+  for (const auto& f : frames.framing)
+    if (f) r.frame_box.insert(r.frame_box.end(), {f->box_x, f->box_y, f->box_w, f->box_h});
+  if (!u.priors.empty()) {
+    r.mixture_kernels = u.max_kernels;
+    r.mixture_priors = u.priors;
+    r.mixture_means = u.means;
+    r.mixture_sds = u.sds;
+  }
+  return r;
+}
+
+}  // namespace
+
 Model::Model(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Model::Model(Model&&) noexcept = default;
 Model& Model::operator=(Model&&) noexcept = default;
 Model::~Model() = default;
 
-Model WrapBank(ModuleBank bank, const std::string& source) {
-  auto impl = std::make_unique<Model::Impl>();
-  impl->bank = std::move(bank);
-  impl->width = impl->bank.info().value("image_width", 98);
-  impl->height = impl->bank.info().value("image_height", 135);
-  if (impl->width * impl->height != impl->bank.pixels())
-    Fail("model '{}' records {}x{} images but its extractor reads {} pixels", source, impl->width, impl->height,
-         impl->bank.pixels());
-  return Model(std::move(impl));
-}
-
 Model Model::Load(const std::string& path) {
-  return Translate([&] { return WrapBank(ModuleBank::Load(path), path); });
+  return Translate([&] { return Model(std::make_unique<Impl>(Impl{LoadTrainedModel(path)})); });
 }
 
 void Model::Save(const std::string& path) const {
-  Translate([&] { impl_->bank.Save(path); });
+  Translate([&] { impl_->model.bank.Save(path); });
 }
 
-int Model::image_width() const { return impl_->width; }
-int Model::image_height() const { return impl_->height; }
+int Model::image_width() const { return impl_->model.width(); }
+int Model::image_height() const { return impl_->model.height(); }
 
-std::vector<std::string> Model::module_labels() const {
-  std::vector<std::string> labels;
-  for (const Module& m : impl_->bank.modules()) labels.push_back(m.key.Label());
-  return labels;
-}
+std::vector<std::string> Model::module_labels() const { return impl_->model.ModuleLabels(); }
+std::vector<std::string> Model::classes() const { return impl_->model.Classes(); }
+std::vector<double> Model::views() const { return impl_->model.Views(); }
 
-std::string Model::DescribeJson() const { return DumpJson(DescribeBank(impl_->bank), 2); }
+std::string Model::DescribeJson() const { return DumpJson(DescribeBank(impl_->model.bank), 2); }
 
 EstimateResult Model::Estimate(const std::uint8_t* images, std::size_t n, const EstimateSettings& settings) const {
   return Translate([&] {
     if (n > 0 && images == nullptr) Fail("estimate: {} images but no pixels (null pointer)", n);
-    EstimateOptions options;
-    options.threads = settings.threads;
-    if (settings.soft_temperature > 0) {
-      options.soft_combination = true;
-      options.temperature = settings.soft_temperature;
+    const TrainedModel& model = impl_->model;
+    ModelFrames frames = NoFrames(model);
+    GrayImage g(model.width(), model.height());
+    for (std::size_t i = 0; i < n; ++i) {
+      std::copy_n(images + i * g.pixels.size(), g.pixels.size(), g.pixels.data());
+      AddFrame(model, g, fmt::format("image {}", i), &frames);
     }
-    std::string why;
-    if (!options.IsValid(&why)) Fail("estimate: {}", why);
-    const ModuleBank& bank = impl_->bank;
-    const Estimates e = bank.Estimate(images, n, options);
-    const EstimateUncertainty u = ComputeUncertainty(bank, e);
-    EstimateResult r;
-    r.size = e.size();
-    r.modules = bank.num_modules();
-    r.angles.assign(e.angles.data(), e.angles.data() + e.angles.size());
-    r.angle_sd.assign(u.kernel_sd.data(), u.kernel_sd.data() + u.kernel_sd.size());
-    r.mixture_sd.assign(u.mixture_sd.data(), u.mixture_sd.data() + u.mixture_sd.size());
-    r.errors.assign(e.errors.data(), e.errors.data() + e.errors.size());
-    r.module = e.selected;
-    for (int s : e.selected) {
-      const ModuleKey& k = bank.modules()[s].key;
-      r.grasp_class.push_back(k.grasp_class);
-      r.view_azimuth_deg.push_back(k.azimuth_deg);
-      r.view_elevation_deg.push_back(k.elevation_deg);
-    }
-    return r;
+    return ToResult(model, frames, EstimateFrames(model, frames, RequestOf(settings)));
+  });
+}
+
+EstimateResult Model::EstimatePngs(const std::vector<std::string>& paths, const EstimateSettings& settings) const {
+  return Translate([&] {
+    const TrainedModel& model = impl_->model;
+    ModelFrames frames = NoFrames(model);
+    for (const std::string& path : paths) AddFrame(model, ReadPngGray(path), path, &frames);
+    return ToResult(model, frames, EstimateFrames(model, frames, RequestOf(settings)));
   });
 }
 

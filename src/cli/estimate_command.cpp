@@ -7,11 +7,9 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "bank/module_bank.h"
-#include "bank/sequence_decoding.h"
-#include "bank/uncertainty.h"
+#include "model/trained_model.h"
 #include "cli/cli.h"
-#include "cli/report_pictures.h"
+#include "reproduce/report_pictures.h"
 #include "dataset/dataset.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
@@ -33,71 +31,51 @@ struct EstimateArgs {
 };
 
 struct Inputs {
-  std::vector<std::string> names;
-  std::vector<uint8_t> pixels;  // what the model reads: normalised when the model normalises
-  std::vector<GrayImage> shown;  // per input, for --render: the frame as given (a PNG fitted to the model's size)
-  std::vector<std::optional<Framing>> framing;  // per input, where the model normalises: the hand's box in it
-  int width = 0, height = 0;
+  ModelFrames frames;            // what the model reads (model/trained_model.h)
+  std::vector<GrayImage> shown;  // per input, for --render: the frame as given (fitted to the model's size), its box drawn
 };
 
 bool IsHdf5(const std::string& path) {
   return path.size() > 3 && (path.ends_with(".h5") || path.ends_with(".hdf5"));
 }
 
-void CheckSize(const std::string& name, int w, int h, int want_w, int want_h) {
-  if (w != want_w || h != want_h)
-    Fail("input '{}' is {}x{}, the model was trained on {}x{} images (a data set must match; a PNG is fitted)", name,
-         w, h, want_w, want_h);
+// The frame as given, fitted into the cell, with the box the model used.
+GrayImage Shown(const GrayImage& g, const std::optional<Framing>& framing, int width, int height) {
+  GrayImage shown = FitImage(g, width, height, 0);
+  if (!framing) return shown;
+  const Framing& f = *framing;
+  const double s = std::min(double(width) / g.width, double(height) / g.height);
+  const double ox = (width - g.width * s) / 2, oy = (height - g.height * s) / 2;
+  const int x0 = std::clamp(int(std::floor(ox + f.box_x * s)), 0, width - 1);
+  const int y0 = std::clamp(int(std::floor(oy + f.box_y * s)), 0, height - 1);
+  const int x1 = std::clamp(int(std::ceil(ox + (f.box_x + f.box_w) * s)) - 1, 0, width - 1);
+  const int y1 = std::clamp(int(std::ceil(oy + (f.box_y + f.box_h) * s)) - 1, 0, height - 1);
+  for (int x = x0; x <= x1; ++x) shown.at(x, y0) = shown.at(x, y1) = 255;
+  for (int y = y0; y <= y1; ++y) shown.at(x0, y) = shown.at(x1, y) = 255;
+  return shown;
 }
 
-// One frame as given: normalised by the model (which finds the hand in a
-// frame of any size) or, for a model without normalisation, fitted.
-void AddFrame(const ModuleBank& bank, const GrayImage& g, const std::string& name, bool render, Inputs* in) {
-  const size_t at = in->pixels.size();
-  in->pixels.resize(at + size_t(in->width) * in->height);
-  in->names.push_back(name);
-  if (bank.normalizer().enabled()) {
-    in->framing.push_back(bank.NormalizeFrame(g.pixels.data(), g.width, g.height, in->pixels.data() + at, name));
-    if (render) {
-      // The frame as given, fitted into the cell, with the box the model used.
-      const Framing& f = *in->framing.back();
-      GrayImage shown = FitImage(g, in->width, in->height, 0);
-      const double s = std::min(double(in->width) / g.width, double(in->height) / g.height);
-      const double ox = (in->width - g.width * s) / 2, oy = (in->height - g.height * s) / 2;
-      const int x0 = std::clamp(int(std::floor(ox + f.box_x * s)), 0, in->width - 1);
-      const int y0 = std::clamp(int(std::floor(oy + f.box_y * s)), 0, in->height - 1);
-      const int x1 = std::clamp(int(std::ceil(ox + (f.box_x + f.box_w) * s)) - 1, 0, in->width - 1);
-      const int y1 = std::clamp(int(std::ceil(oy + (f.box_y + f.box_h) * s)) - 1, 0, in->height - 1);
-      for (int x = x0; x <= x1; ++x) shown.at(x, y0) = shown.at(x, y1) = 255;
-      for (int y = y0; y <= y1; ++y) shown.at(x0, y) = shown.at(x1, y) = 255;
-      in->shown.push_back(std::move(shown));
-    }
-    return;
-  }
-  in->framing.emplace_back();
-  GrayImage fitted = FitImage(g, in->width, in->height, 0);
-  std::copy(fitted.pixels.begin(), fitted.pixels.end(), in->pixels.begin() + long(at));
-  if (render) in->shown.push_back(std::move(fitted));
+void Add(const TrainedModel& model, const GrayImage& g, std::string name, bool render, Inputs* in) {
+  AddFrame(model, g, std::move(name), &in->frames);
+  if (render) in->shown.push_back(Shown(g, in->frames.framing.back(), model.width(), model.height()));
 }
 
-Inputs ReadInputs(const ModuleBank& bank, const std::vector<std::string>& paths, int want_w, int want_h, bool render) {
-  Inputs in;
-  in.width = want_w;
-  in.height = want_h;
+Inputs ReadInputs(const TrainedModel& model, const std::vector<std::string>& paths, bool render) {
+  Inputs in{NoFrames(model), {}};
   for (const auto& path : paths) {
     if (IsHdf5(path)) {
       Dataset d = ReadDataset(path);
-      CheckSize(path, d.width, d.height, want_w, want_h);
+      if (d.width != model.width() || d.height != model.height())
+        Fail("input '{}' is {}x{}, the model was trained on {}x{} images (a data set must match; a PNG is fitted)",
+             path, d.width, d.height, model.width(), model.height());
       for (size_t i = 0; i < d.size(); ++i) {
         GrayImage g(d.width, d.height);
         std::copy_n(d.image(i), g.pixels.size(), g.pixels.data());
-        AddFrame(bank, g, fmt::format("{}[{}]", path, i), render, &in);
+        Add(model, g, fmt::format("{}[{}]", path, i), render, &in);
       }
     } else {
-      // Any PNG, to 8-bit gray (util/image.h). A model with normalisation
-      // finds the hand in it whatever its size; otherwise it is fitted to the
-      // model's size keeping the aspect ratio, padded with the renderer's black.
-      AddFrame(bank, ReadPngGray(path), path, render, &in);
+      // Any PNG, to 8-bit gray (util/image.h), found or fitted by AddFrame.
+      Add(model, ReadPngGray(path), path, render, &in);
     }
   }
   return in;
@@ -107,30 +85,24 @@ void RunEstimate(const EstimateArgs& a) {
   if (a.mixture && a.json.empty()) Fail("--mixture: the mixture is written into --json, which is not given");
   for (const auto& [path, what] : {std::pair{a.csv, "CSV output"}, {a.json, "JSON output"}, {a.render, "render output"}})
     if (!path.empty()) CheckWritable(path, what);
-  ModuleBank bank = ModuleBank::Load(a.model);
-  const int w = bank.info().value("image_width", 98), h = bank.info().value("image_height", 135);
-  if (w * h != bank.pixels()) Fail("model '{}' records {}x{} images but its extractor reads {} pixels", a.model, w, h, bank.pixels());
-  Inputs in = ReadInputs(bank, a.inputs, w, h, !a.render.empty());
-  EstimateOptions options;
-  options.threads = a.threads;
-  options.frames_normalized = true;  // ReadInputs applied the model's normalisation
-  if (a.soft > 0) {
-    options.soft_combination = true;
-    options.temperature = a.soft;
-  }
-  Estimates e = bank.Estimate(in.pixels.data(), in.names.size(), options);
-  std::optional<SequenceDecoding> decoded;
-  if (a.sequence) {
-    if (a.soft > 0) Fail("--sequence and --soft: choose one way of combining the modules");
-    SequenceOptions so;
-    so.error_scale = 0;  // from the sequence itself
-    so.view_step_cost = a.sequence_view_cost;
-    decoded = DecodeEstimatesAsSequence(bank, so, &e);
+  const TrainedModel model = LoadTrainedModel(a.model);
+  const ModuleBank& bank = model.bank;
+  const int w = model.width(), h = model.height();
+  Inputs in = ReadInputs(model, a.inputs, !a.render.empty());
+  const bool want_sd = !a.json.empty();
+  ModelEstimateRequest request;
+  if (a.soft != 0) request.soft = a.soft;
+  if (a.sequence) request.sequence_view_cost = a.sequence_view_cost;
+  request.threads = a.threads;
+  request.uncertainty = want_sd;
+  request.mixture = want_sd && a.mixture;
+  const ModelEstimate got = EstimateFrames(model, in.frames, request);
+  const Estimates& e = got.estimates;
+  const EstimateUncertainty& u = got.uncertainty;
+  const std::optional<SequenceDecoding>& decoded = got.sequence;
+  if (decoded)
     std::printf("sequence of %d frames: class %s (path cost %.4g)\n", e.size(), decoded->grasp_class.c_str(),
                 decoded->cost);
-  }
-  const bool want_sd = !a.json.empty();
-  const EstimateUncertainty u = want_sd ? ComputeUncertainty(bank, e, a.mixture) : EstimateUncertainty{};
 
   const auto& names = AngleNames();
   nlohmann::json out = nlohmann::json::array();
@@ -147,20 +119,20 @@ void RunEstimate(const EstimateArgs& a) {
       jangles[std::string(names[j])] = e.angles(i, j);
     }
     if (a.csv.empty() && a.json.empty())
-      std::printf("%s: %s view %g (err %.3g)%s\n", in.names[i].c_str(), k.grasp_class.c_str(), k.azimuth_deg, err,
+      std::printf("%s: %s view %g (err %.3g)%s\n", in.frames.names[size_t(i)].c_str(), k.grasp_class.c_str(), k.azimuth_deg, err,
                   angles.c_str());
-    csv += fmt::format("{},{},{:g},{:g},{:.6g}", in.names[i], k.grasp_class, k.azimuth_deg, k.elevation_deg, err);
+    csv += fmt::format("{},{},{:g},{:g},{:.6g}", in.frames.names[size_t(i)], k.grasp_class, k.azimuth_deg, k.elevation_deg, err);
     for (int j = 0; j < kNumAngles; ++j) csv += fmt::format(",{:.4f}", e.angles(i, j));
     csv += '\n';
     nlohmann::json errors = nlohmann::json::object();
     for (int m = 0; m < bank.num_modules(); ++m) errors[bank.modules()[m].key.Label()] = e.errors(i, m);
-    nlohmann::json row = {{"input", in.names[i]},
+    nlohmann::json row = {{"input", in.frames.names[size_t(i)]},
                           {"selected_class", k.grasp_class},
                           {"selected_view", k.azimuth_deg},
                           {"selected_elevation", k.elevation_deg},
                           {"angles", jangles},
                           {"errors", errors}};
-    if (in.framing[size_t(i)]) row["frame_box"] = in.framing[size_t(i)]->ToJson();
+    if (in.frames.framing[size_t(i)]) row["frame_box"] = in.frames.framing[size_t(i)]->ToJson();
     if (want_sd) {
       nlohmann::json kernel_sd = nlohmann::json::object(), mixture_sd = nlohmann::json::object();
       for (int j = 0; j < kNumAngles; ++j) {

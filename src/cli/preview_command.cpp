@@ -4,7 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/cli.h"
-#include "cli/contact_sheet.h"
+#include "reproduce/contact_sheet.h"
 #include "dataset/dataset.h"
 #include "util/atomic_file.h"
 #include "util/error.h"

@@ -5,9 +5,9 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/cli.h"
-#include "experiments/presets.h"
 #include "dataset/dataset.h"
 #include "experiments/bank_builder.h"
+#include "experiments/train_request.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/progress.h"
@@ -27,49 +27,34 @@ struct TrainArgs {
 };
 
 void RunTrain(const TrainArgs& a) {
-  BankSpec spec;
-  spec.classes = SplitList(a.classes);
-  spec.views = ParseRange(a.views, "--views");
-  spec.elevation = a.elevation;
-  spec.split = ParseSplit(a.split, "--split");
-  spec.seed = a.seed;
-  spec.components = a.components;
-  spec.features = a.features;
-  spec.train = BankPreset(a.preset);
-  spec.train.threads = a.threads;
-  if (a.quick) {
-    spec.train.UseQuickGrid();
-  }
-  if (a.mdn_iterations > 0) spec.train.mdn.optimizer_options.max_iterations = a.mdn_iterations;
-  if (a.mlp_iterations > 0) spec.train.mlp.optimizer_options.max_iterations = a.mlp_iterations;
   auto ints = [](const std::string& text, const std::string& option) {
     std::vector<int> v;
-    for (double d : ParseRange(text, option)) v.push_back(int(d));
+    if (!text.empty())
+      for (double d : ParseRange(text, option)) v.push_back(int(d));
     return v;
   };
-  if (!a.mdn_hidden.empty()) spec.train.mdn_hidden = ints(a.mdn_hidden, "--mdn-hidden");
-  if (!a.mdn_kernels.empty()) spec.train.mdn_kernels = ints(a.mdn_kernels, "--mdn-kernels");
-  if (!a.mlp_hidden.empty()) spec.train.mlp_hidden = ints(a.mlp_hidden, "--mlp-hidden");
-  if (!a.mdn_optimizer.empty()) spec.train.mdn.optimizer = StringToOptimizerType(a.mdn_optimizer);
-  if (a.mdn_patience >= 0) spec.train.mdn.optimizer_options.patience = a.mdn_patience;
-  if (a.mlp_patience >= 0) spec.train.mlp.optimizer_options.patience = a.mlp_patience;
-  if (!a.mdn_select.empty()) {
-    if (a.mdn_select != "estimate" && a.mdn_select != "likelihood")
-      Fail("--mdn-select: expected 'estimate' or 'likelihood', got '{}'", a.mdn_select);
-    spec.train.select_mdn_by_estimate = a.mdn_select == "estimate";
-  }
-  if (!a.mdn_skip.empty()) {
-    try {
-      spec.train.mdn_skip = SkipPathFromString(a.mdn_skip);
-    } catch (const Error& e) {
-      Fail("--mdn-skip: {}", e.what());
-    }
-    // The MDN alone needs the longer patience (as preset paper has it).
-    if (spec.train.mdn_skip == SkipPath::kNone && a.mdn_patience < 0)
-      spec.train.mdn.optimizer_options.patience = kLongMdnPatience;
-  }
-  std::string why;
-  if (!spec.IsValid(&why)) Fail("train: {}", why);
+  TrainRequest r;
+  r.classes = SplitList(a.classes);
+  r.views = ParseRange(a.views, "--views");
+  r.elevation = a.elevation;
+  r.split = ParseSplit(a.split, "--split");
+  r.seed = a.seed;
+  r.components = a.components;
+  r.features = a.features;
+  r.preset = a.preset;
+  r.quick = a.quick;
+  r.threads = a.threads;
+  r.mdn_hidden = ints(a.mdn_hidden, "--mdn-hidden");
+  r.mdn_kernels = ints(a.mdn_kernels, "--mdn-kernels");
+  r.mlp_hidden = ints(a.mlp_hidden, "--mlp-hidden");
+  r.mdn_optimizer = a.mdn_optimizer;
+  r.mdn_select = a.mdn_select;
+  r.mdn_skip = a.mdn_skip;
+  r.mdn_iterations = a.mdn_iterations;
+  r.mlp_iterations = a.mlp_iterations;
+  r.mdn_patience = a.mdn_patience;
+  r.mlp_patience = a.mlp_patience;
+  const BankSpec spec = ToBankSpec(r, CommandLineOptionName);
   CheckWritable(a.output, "model file");
 
   Stopwatch clock;

@@ -280,22 +280,6 @@ ActionSplit BankSplit(const ModuleBank& bank, const std::string& source) {
   return ActionSplit::FromJson(bank.info()["split"], source);
 }
 
-std::vector<std::string> BankClasses(const ModuleBank& bank) {
-  std::vector<std::string> out;
-  for (const auto& m : bank.modules())
-    if (std::find(out.begin(), out.end(), m.key.grasp_class) == out.end()) out.push_back(m.key.grasp_class);
-  return out;
-}
-
-std::vector<double> BankViews(const ModuleBank& bank) {
-  std::vector<double> out;
-  for (const auto& m : bank.modules())
-    if (std::none_of(out.begin(), out.end(), [&](double v) { return SameView(v, m.key.azimuth_deg); }))
-      out.push_back(m.key.azimuth_deg);
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 Evaluation EvaluateBank(const ModuleBank& bank, const Dataset& data, const std::string& source,
                         const std::vector<std::string>& classes, const std::vector<double>& views,
                         const EstimateOptions& options) {

@@ -8,6 +8,7 @@
 
 #include "bank/bank_training.h"
 #include "bank/module_bank.h"
+#include "model/trained_model.h"  // BankClasses, BankViews
 #include "dataset/dataset.h"
 #include "features/pca.h"
 #include "experiments/metrics.h"
@@ -71,8 +72,6 @@ ModuleBank TrainBank(const Dataset& data, const std::string& source, const BankS
 
 // The split stored in a bank built by BuildBank.
 ActionSplit BankSplit(const ModuleBank& bank, const std::string& source);
-std::vector<std::string> BankClasses(const ModuleBank& bank);
-std::vector<double> BankViews(const ModuleBank& bank);  // distinct module azimuths, ascending
 
 struct Evaluation {
   std::vector<Prediction> predictions;  // one per test frame, in data set order

@@ -88,18 +88,17 @@ def test_read_png_gives_what_estimate_reads(work, files, cli):
     np.testing.assert_array_equal(fitted, frame)  # 2x2 area averages of equal pixels
     cli("estimate", model_path, work / "big.png", work / "frame.png", "--json", work / "est.json")
     want = json.loads((work / "est.json").read_text())["estimates"]
-    est = model.estimate(np.stack([fitted, gt.read_png(work / "frame.png", size=(w, h))]))
-    # The frame of the model's size estimates as the command does. The larger
-    # one does not: with a model that normalises its frames (preset best),
-    # the command finds the hand in the full image, where read_png(size=...)
-    # shrinks the whole image first.
-    for i, row in enumerate(want):
-        if i == 0 and model.info.get("normalization", {}).get("enabled", True):
-            continue
-        got = dict(zip(gt.joint_names, est.angles[i].tolist()))
-        assert got == pytest.approx(row["angles"], abs=1e-4)
-        assert est.class_names[est.grasp_class[i]] == row["selected_class"]
-        assert float(est.view[i]) == row["selected_view"]
+    # The images as read, of any size: estimated as the command estimates the
+    # PNG files (a model that normalises finds the hand in the full image).
+    for i, image in enumerate([read, gt.read_png(work / "frame.png")]):
+        est = model.estimate(image)
+        got = dict(zip(gt.joint_names, est.angles[0].tolist()))
+        assert got == pytest.approx(want[i]["angles"], abs=1e-4)
+        if "frame_box" in want[i]:
+            box = want[i]["frame_box"]
+            assert est.frame_box[0].tolist() == [box["x"], box["y"], box["width"], box["height"]]
+        assert est.class_names[est.grasp_class[0]] == want[i]["selected_class"]
+        assert float(est.view[0]) == want[i]["selected_view"]
     # Another aspect ratio is fitted keeping it, centred, with black margins.
     write_png(work / "white.png", np.full((2 * h, 2 * w), 255, np.uint8), 0)
     wide = gt.read_png(work / "white.png", size=(3 * w, h))
@@ -152,3 +151,38 @@ def test_subset_errors_and_use(files, work):
     np.testing.assert_array_equal(back.images, sub.images)
     model = gt.train(sub, views=[0], split=(2, 2, 2), quick=True, progress=False)
     assert model.module_labels == ["PG@0", "WH@0"]
+
+
+def test_estimate_finds_the_hand_in_a_large_frame_as_the_command_does(work, files, cli):
+    # A frame of the data set pasted at a random place of a 640 x 480 black
+    # image: Model.estimate gives what `grasptune estimate --json` gives for
+    # the PNG, and the box where the hand is.
+    model_path, data_path = files
+    model, ds = gt.load_model(model_path), gt.load_dataset(data_path)
+    assert model.info["normalization"]["enabled"]
+    w, h = model.image_size
+    rng = np.random.default_rng(7)
+    frames, boxes = [], []
+    for k, i in enumerate([3, len(ds) // 2, len(ds) - 5]):
+        big = np.zeros((480, 640), np.uint8)
+        x, y = int(rng.integers(0, 640 - w)), int(rng.integers(0, 480 - h))
+        big[y:y + h, x:x + w] = ds.images[i]
+        write_png(work / f"large{k}.png", big, 0)
+        frames.append(big)
+        boxes.append((x, y))
+    cli("estimate", model_path, *[work / f"large{k}.png" for k in range(3)], "--json", work / "large.json")
+    want = json.loads((work / "large.json").read_text())["estimates"]
+    est = model.estimate(np.stack(frames))
+    alone = model.estimate(np.stack([ds.images[i] for i in [3, len(ds) // 2, len(ds) - 5]]))
+    for k in range(3):
+        assert dict(zip(gt.joint_names, est.angles[k].tolist())) == pytest.approx(want[k]["angles"], abs=1e-4)
+        box = want[k]["frame_box"]
+        assert est.frame_box[k].tolist() == [box["x"], box["y"], box["width"], box["height"]]
+        # The box lies inside the pasted frame; the estimate is the frame's own.
+        x, y = boxes[k]
+        assert x <= box["x"] and box["x"] + box["width"] <= x + w
+        assert y <= box["y"] and box["y"] + box["height"] <= y + h
+        np.testing.assert_allclose(est.angles[k], alone.angles[k], atol=1e-4)
+    # A black image has no hand: an error naming it, not a guess.
+    with pytest.raises(ValueError, match=r"images\[1\]"):
+        model.estimate(np.stack([frames[0], np.zeros((480, 640), np.uint8)]))

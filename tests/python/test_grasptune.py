@@ -128,7 +128,9 @@ def test_errors_are_python_exceptions_with_the_cli_messages(work, data_file, mod
         gt.generate(classes=["XX"], progress=False)
     with pytest.raises(ValueError, match="data set"):
         gt.generate(dataset="nope", progress=False)
-    with pytest.raises(ValueError, match=r"input 'images' is 97x135, the model was trained on 98x135 images"):
+    # Images of any size are read as `grasptune estimate` reads a PNG: a
+    # model that normalises finds the hand; in a black image there is none.
+    with pytest.raises(ValueError, match=r"images\[0\]"):
         model.estimate(np.zeros((2, 135, 97), np.uint8))
     with pytest.raises(ValueError, match="uint8"):
         model.estimate(np.zeros((2, 135, 98), np.int32))
@@ -140,7 +142,7 @@ def test_errors_are_python_exceptions_with_the_cli_messages(work, data_file, mod
     # error naming it, as in `grasptune estimate`, never a guess.
     frames = np.array(gt.load_dataset(data_file).images[:3])
     frames[1] = 0
-    with pytest.raises(ValueError, match="image 1: no hand found"):
+    with pytest.raises(ValueError, match=r"images\[1\]: no hand found"):
         model.estimate(frames)
     ds = gt.load_dataset(data_file)
     with pytest.raises(ValueError, match="LP"):

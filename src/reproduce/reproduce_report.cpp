@@ -1,4 +1,4 @@
-#include "cli/reproduce_report.h"
+#include "reproduce/reproduce_report.h"
 
 #include <algorithm>
 #include <optional>
@@ -7,9 +7,9 @@
 #include <fmt/ranges.h>
 
 #include "features/projection_kernel_choice.h"
-#include "cli/contact_sheet.h"
-#include "cli/report_pictures.h"
-#include "cli/reproduce_robust.h"
+#include "reproduce/contact_sheet.h"
+#include "reproduce/report_pictures.h"
+#include "reproduce/reproduce_robust.h"
 #include "experiments/paper_results.h"
 #include "experiments/presets.h"
 #include "util/atomic_file.h"

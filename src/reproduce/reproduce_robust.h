@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/reproduce_report.h"
+#include "reproduce/reproduce_report.h"
 
 namespace grasptune {
 

@@ -1,4 +1,4 @@
-#include "cli/report_pictures.h"
+#include "reproduce/report_pictures.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "cli/contact_sheet.h"
+#include "reproduce/contact_sheet.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "cli/bitmap_font.h"
+#include "reproduce/bitmap_font.h"
 #include "util/error.h"
 
 namespace grasptune {

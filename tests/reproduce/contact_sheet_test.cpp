@@ -1,10 +1,10 @@
-#include "cli/contact_sheet.h"
+#include "reproduce/contact_sheet.h"
 
 #include <gtest/gtest.h>
 
 #include <set>
 
-#include "cli/bitmap_font.h"
+#include "reproduce/bitmap_font.h"
 #include "util/error.h"
 
 namespace grasptune {

@@ -1,11 +1,11 @@
-#include "cli/reproduce_robust.h"
+#include "reproduce/reproduce_robust.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 
-#include "cli/report_pictures.h"
+#include "reproduce/report_pictures.h"
 #include "experiments/perturbation.h"
 #include "util/image.h"
 

@@ -1,11 +1,11 @@
-#include "cli/report_pictures.h"
+#include "reproduce/report_pictures.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 
-#include "cli/bitmap_font.h"
+#include "reproduce/bitmap_font.h"
 #include "util/error.h"
 
 namespace grasptune {
