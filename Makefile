@@ -18,8 +18,8 @@ TSAN_TESTS ?= Generator|Bank|Estimate|Thread|Parallel|Concurrent|Pca|Hog|Blocked
 # The CI's sanitizer run: the readers of untrusted input (data sets, models,
 # PNG, glTF, grasp tables) and the stages they feed, under ASan + UBSan; the
 # pose sampling tests (minutes under ASan) are left to test-sanitize.
-SAN_INPUT_TARGETS = test_util test_hand test_grasp test_dataset test_nn test_bank
-SAN_INPUT_LABELS = ^(util|hand|grasp|dataset|nn|bank)$$
+SAN_INPUT_TARGETS = test_util test_pose test_hand test_grasp test_dataset test_nn test_bank test_model
+SAN_INPUT_LABELS = ^(util|pose|hand|grasp|dataset|nn|bank|model)$$
 SAN_INPUT_EXCLUDE = ^(PaperProtocol\.|Action\.|Synergy\.PaperRepeats)
 
 # Ninja (scripts/setup installs it) schedules the whole build at once, where

@@ -2,7 +2,7 @@
 // command line, long calls without the GIL.
 #include "py_common.h"
 #include "cpu_baseline_check.h"
-#include "hand/angles.h"
+#include "pose/angles.h"
 #include "util/version.h"
 
 namespace grasptune::python {

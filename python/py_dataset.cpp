@@ -9,7 +9,7 @@
 #include "dataset/dataset_subset.h"
 #include "dataset/generator.h"
 #include "grasp/grasp_table_json.h"
-#include "hand/angles.h"
+#include "pose/angles.h"
 #include "py_common.h"
 #include "py_dataset.h"
 #include "util/atomic_file.h"

@@ -2,7 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bank/module_bank.h"
-#include "hand/angles.h"
+#include "pose/angles.h"
 #include "bank/training_json.h"
 #include "util/archive.h"
 #include "util/atomic_file.h"

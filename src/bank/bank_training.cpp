@@ -8,7 +8,7 @@
 
 #include "bank/seeds.h"
 #include "bank/training_json.h"
-#include "hand/angles.h"
+#include "pose/angles.h"
 #include "util/error.h"
 #include "util/parallel.h"
 #include "util/progress.h"

@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 
 #include "bank/module.h"
-#include "hand/angles.h"
+#include "pose/angles.h"
 
 namespace grasptune {
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "hand/angles.h"
+#include "pose/angles.h"
 
 namespace grasptune {
 

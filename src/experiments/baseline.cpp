@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "hand/angles.h"
+#include "pose/angles.h"
 #include "util/error.h"
 
 namespace grasptune {

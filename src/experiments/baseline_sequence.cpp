@@ -9,7 +9,7 @@
 
 #include "bank/sequence_decoding.h"
 #include "experiments/baseline.h"
-#include "hand/angles.h"
+#include "pose/angles.h"
 #include "util/error.h"
 
 namespace grasptune {

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "hand/angles.h"
+#include "pose/angles.h"
 
 namespace grasptune {
 

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "grasp/grasp_class.h"
-#include "hand/angles.h"
+#include "pose/angles.h"
 
 namespace grasptune {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "hand/angles.h"
+#include "pose/angles.h"
 #include "hand/mesh.h"
 
 namespace grasptune {

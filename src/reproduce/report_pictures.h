@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "hand/angles.h"
+#include "pose/angles.h"
 #include "hand/hand_model.h"
 #include "render/renderer.h"
 #include "util/image.h"

@@ -9,7 +9,7 @@
 
 #include "bank/bank_training.h"
 #include "features/feature_extractor.h"
-#include "hand/angles.h"
+#include "pose/angles.h"
 
 namespace grasptune::testing {
 

@@ -12,7 +12,7 @@
 #include "util/atomic_file.h"
 #include "util/image.h"
 #include "util/json_text.h"
-#include "hand/angles.h"
+#include "pose/angles.h"
 #include "../common/test_support.h"
 
 namespace grasptune {

@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "hand/angles.h"
+#include "pose/angles.h"
 #include "util/error.h"
 
 namespace grasptune {

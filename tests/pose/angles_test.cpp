@@ -1,4 +1,4 @@
-#include "hand/angles.h"
+#include "pose/angles.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,9 @@
 #pragma once
 // The 16 glove angles (degrees). This parametrization is grasptune's choice:
 // the paper's HumanGlove sensor layout is not published. Zero is the mesh's
-// rest pose; see README "Joint angles" for the conventions.
+// rest pose; see README "Joint angles" for the conventions. The pose
+// vocabulary of every stage (the inference library needs it without the
+// hand model), below hand/ in the data flow.
 #include <Eigen/Core>
 #include <array>
 #include <string_view>
