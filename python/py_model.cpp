@@ -10,10 +10,11 @@
 #include "bank/bank_description.h"
 #include "bank/module_bank.h"
 #include "experiments/bank_builder.h"
+#include "experiments/model_evaluation.h"
 #include "experiments/train_request.h"
 #include "model/trained_model.h"
 #include "experiments/results_files.h"
-#include "hand/angles.h"
+#include "pose/angles.h"
 #include "py_common.h"
 #include "py_dataset.h"
 #include "util/json_text.h"
@@ -215,23 +216,17 @@ void BindModel(py::module_& m) {
       "evaluate",
       [](const PyModel& model, const PyDataset& data, std::optional<std::vector<double>> views,
          std::optional<std::string> paper, std::optional<double> soft, int threads) {
-        // As `grasptune eval MODEL DATA --json`: the test actions the model
-        // recorded, its classes, its module views unless `views` is given.
-        EstimateOptions options;
-        options.threads = threads;
-        if (soft) {
-          if (!(*soft > 0)) Fail("evaluate: soft must be a positive temperature, got {}", *soft);
-          options.soft_combination = true;
-          options.temperature = *soft;
-        }
-        std::string why;
-        if (!options.IsValid(&why)) Fail("evaluate: {}", why);
+        // As `grasptune eval MODEL DATA --json` (experiments/model_evaluation.h).
+        EvaluateRequest request;
+        request.views = views.value_or(std::vector<double>{});
+        request.soft = soft;
+        request.paper = paper.value_or("");
+        request.threads = threads;
         nlohmann::json j;
         {
           py::gil_scoped_release release;
-          const Evaluation ev = EvaluateBank(model.model.bank, data.data, data.source, model.model.Classes(),
-                                             views ? *views : model.model.Views(), options);
-          j = EvaluationToJson(ev, model.model.source, data.source, paper.value_or(""), soft.value_or(0));
+          const Evaluation ev = EvaluateModel(model.model, data.data, data.source, request);
+          j = EvaluationJson(ev, model.model, data.source, request);
         }
         return JsonToPython(j);
       },

@@ -12,3 +12,6 @@ target_link_libraries(train_and_estimate PRIVATE grasptune::grasptune)
 # Loading a model and estimating only: no HDF5, glTF or renderer.
 add_executable(estimate_only estimate_only.cpp)
 target_link_libraries(estimate_only PRIVATE grasptune::inference)
+# PNG files of any size, the hand found in each: the inference library alone.
+add_executable(estimate_png estimate_png.cpp)
+target_link_libraries(estimate_png PRIVATE grasptune::inference)

@@ -3,6 +3,7 @@
 // training a model, and the paper's experiments; with the inference API of
 // grasptune/model.h. Link grasptune::grasptune.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -54,16 +55,24 @@ DataSet Generate(const GenerateSettings& settings);
 DataSet ReadDataSet(const std::string& path);
 void WriteDataSet(const std::string& path, const DataSet& data);  // atomic
 
-// As `grasptune train`.
+// As `grasptune train`, option for option (and Python's grasptune.train).
 struct TrainSettings {
   std::vector<std::string> classes{"PG", "WH"};
   std::vector<double> views{0};
+  double elevation = 0;
   int split_train = 5, split_validation = 5, split_test = 10;  // actions per class
   std::uint64_t seed = 1;
   int components = 30;
   std::string features = "pca", preset = "best";
   bool quick = false;  // one grid point per network
   int threads = 0;
+  // Overrides of the preset; empty or negative: the preset's.
+  std::vector<int> mdn_hidden, mdn_kernels, mlp_hidden;  // the grids
+  std::string mdn_optimizer;                             // scg, rprop, adam
+  std::string mdn_select;                                // estimate, likelihood
+  std::string mdn_skip;                                  // shared, module, none
+  int mdn_iterations = -1, mlp_iterations = -1;          // > 0: iteration caps
+  int mdn_patience = -1, mlp_patience = -1;              // >= 0: early-stopping patience (0: off)
 };
 Model Train(const DataSet& data, const TrainSettings& settings);
 
@@ -85,5 +94,50 @@ struct ExperimentReport {
   double seconds = 0;
 };
 ExperimentReport RunExperiment(const DataSet& data, const std::string& name, const TrainSettings& settings);
+
+// As `grasptune eval`: the model on the test actions it recorded, per (class,
+// view) of its classes and `views` (empty: its module views).
+struct EvaluateSettings {
+  std::vector<double> views;
+  double soft_temperature = 0;  // > 0: softmax(-err / T) combination of every module
+  std::string paper;            // "", DA-TEST, DV-TEST-1, DV-TEST-2: the paper's figures in json
+  int threads = 0;
+};
+struct EvaluationReport {
+  std::vector<ExperimentGroup> groups;
+  std::size_t frames = 0;
+  std::string json;  // what `grasptune eval --json` writes (docs/data-format.md)
+};
+EvaluationReport Evaluate(const Model& model, const DataSet& data, const EvaluateSettings& settings = {});
+
+// As `grasptune reproduce`, option for option: the named data sets (cached),
+// the paper's experiments repeated over action splits with every method;
+// writes results.json, the predictions CSVs, report.md and its pictures into
+// `out` exactly as the command does.
+struct ReproduceSettings {
+  std::string out = "out", cache = "cache", hand;
+  std::vector<std::string> datasets, methods;  // empty: all
+  std::vector<std::string> presets{"best", "paper"};
+  std::vector<std::string> experiments;  // empty: all that the views allow
+  std::vector<double> views;             // empty: the data sets'
+  int split_train = 5, split_validation = 5, split_test = 10;
+  std::uint64_t seed = 1;
+  int repeats = 5, actions = 0, frames = 0, components = 30, threads = 0;
+  std::string features = "pca", grasp_table, scatter = "synergy";
+  bool quick = false, fresh = false, robust = true;
+};
+struct ReproduceReport {
+  double seconds = 0;
+  long runs_reused = 0, runs_computed = 0;
+  std::vector<std::string> written;  // relative to out
+  std::vector<std::string> tables;   // per (data set, experiment), as the command prints them
+  std::string results_json;          // what results.json holds
+};
+// progress(line) receives the command's progress lines; cancelled() is
+// asked between steps: true stops the run with an Error (finished runs stay
+// in the cache, no results.json is written).
+ReproduceReport Reproduce(const ReproduceSettings& settings,
+                          const std::function<void(const std::string&)>& progress = nullptr,
+                          const std::function<bool()>& cancelled = nullptr);
 
 }  // namespace grasptune::api

@@ -23,6 +23,18 @@ const char* Version();
 inline constexpr int kNumAngles = 16;
 std::vector<std::string> JointNames();  // the 16 angles, in the order of every result
 
+// An 8-bit gray image, row-major.
+struct GrayFrame {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> pixels;  // height x width
+};
+// Any PNG (bit depth 1-16; gray, RGB, palette, with or without alpha) as
+// 8-bit gray, as `grasptune estimate` reads it; with fit_width and
+// fit_height > 0, fitted into that size keeping its aspect ratio (area
+// averaging, black margins) as estimate fits a PNG for a model without
+// normalisation. Error naming the file when it cannot be read.
+GrayFrame ReadPng(const std::string& path, int fit_width = 0, int fit_height = 0);
+
 struct EstimateSettings {
   double soft_temperature = 0;  // > 0: softmax(-err / T) combination of every module
   int threads = 0;              // 0: all cores

@@ -7,7 +7,10 @@
 #include "experiments/bank_builder.h"
 #include "experiments/experiment.h"
 #include "experiments/presets.h"
+#include "experiments/model_evaluation.h"
 #include "experiments/train_request.h"
+#include "reproduce/reproduce.h"
+#include "util/json_text.h"
 #include "grasp/grasp_table_json.h"
 #include "grasptune/grasptune.h"
 
@@ -48,6 +51,7 @@ BankSpec SpecFrom(const TrainSettings& s) {
   TrainRequest r;
   r.classes = s.classes;
   r.views = s.views;
+  r.elevation = s.elevation;
   r.split.train = s.split_train;
   r.split.validation = s.split_validation;
   r.split.test = s.split_test;
@@ -57,7 +61,24 @@ BankSpec SpecFrom(const TrainSettings& s) {
   r.preset = s.preset;
   r.quick = s.quick;
   r.threads = s.threads;
+  r.mdn_hidden = s.mdn_hidden;
+  r.mdn_kernels = s.mdn_kernels;
+  r.mlp_hidden = s.mlp_hidden;
+  r.mdn_optimizer = s.mdn_optimizer;
+  r.mdn_select = s.mdn_select;
+  r.mdn_skip = s.mdn_skip;
+  r.mdn_iterations = s.mdn_iterations;
+  r.mlp_iterations = s.mlp_iterations;
+  r.mdn_patience = s.mdn_patience;
+  r.mlp_patience = s.mlp_patience;
   return ToBankSpec(r);
+}
+
+std::vector<ExperimentGroup> Groups(const std::vector<GroupMetrics>& groups) {
+  std::vector<ExperimentGroup> out;
+  for (const GroupMetrics& g : groups)
+    out.push_back({g.grasp_class, g.view, g.frames, g.rms, g.enorm_mean, g.esel_pct.value_or(-1), g.mae_deg});
+  return out;
 }
 
 }  // namespace
@@ -113,12 +134,66 @@ ExperimentReport RunExperiment(const DataSet& data, const std::string& name, con
       ExperimentReport report;
       report.name = name;
       report.seconds = r.seconds;
-      for (const GroupMetrics& g : r.eval.groups)
-        report.groups.push_back({g.grasp_class, g.view, g.frames, g.rms, g.enorm_mean, g.esel_pct.value_or(-1),
-                                 g.mae_deg});
+      report.groups = Groups(r.eval.groups);
       return report;
     }
     Fail("unknown experiment '{}' for views and classes given (known: {})", name, known);
+  });
+}
+
+EvaluationReport Evaluate(const Model& model, const DataSet& data, const EvaluateSettings& settings) {
+  return Translate([&] {
+    EvaluateRequest request;
+    request.views = settings.views;
+    if (settings.soft_temperature != 0) request.soft = settings.soft_temperature;
+    request.paper = settings.paper;
+    request.threads = settings.threads;
+    const TrainedModel& m = model.impl().model;
+    const Evaluation ev = EvaluateModel(m, data.impl().data, data.impl().source, request);
+    EvaluationReport report;
+    report.groups = Groups(ev.groups);
+    report.frames = ev.predictions.size();
+    report.json = DumpJson(EvaluationJson(ev, m, data.impl().source, request), 2) + "\n";
+    return report;
+  });
+}
+
+ReproduceReport Reproduce(const ReproduceSettings& s, const std::function<void(const std::string&)>& progress,
+                          const std::function<bool()>& cancelled) {
+  return Translate([&] {
+    ReproduceOptions o;
+    o.out = s.out;
+    o.cache = s.cache;
+    o.hand = s.hand;
+    o.datasets = s.datasets;
+    o.methods = s.methods;
+    o.presets = s.presets;
+    o.experiments = s.experiments;
+    o.views = s.views;
+    o.split = {s.split_train, s.split_validation, s.split_test};
+    o.seed = s.seed;
+    o.repeats = s.repeats;
+    o.actions = s.actions;
+    o.frames = s.frames;
+    o.components = s.components;
+    o.threads = s.threads;
+    o.features = s.features;
+    o.grasp_table = s.grasp_table;
+    o.scatter = s.scatter;
+    o.quick = s.quick;
+    o.fresh = s.fresh;
+    o.robust = s.robust;
+    const ReproduceSummary summary = grasptune::Reproduce(o, [&](const ReproduceEvent& e) {
+      if (progress && e.kind != ReproduceEvent::Kind::kGenerating) progress(e.text);
+    }, cancelled);
+    ReproduceReport report;
+    report.seconds = summary.seconds;
+    report.runs_reused = summary.runs_reused;
+    report.runs_computed = summary.runs_computed;
+    report.written = summary.written;
+    report.tables = summary.tables;
+    report.results_json = DumpJson(summary.results, 1) + "\n";
+    return report;
   });
 }
 

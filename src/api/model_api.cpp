@@ -4,7 +4,7 @@
 #include "api/api_impl.h"
 #include "bank/bank_description.h"
 #include "util/image.h"
-#include "hand/angles.h"
+#include "pose/angles.h"
 #include "util/json_text.h"
 #include "util/version.h"
 
@@ -58,6 +58,18 @@ EstimateResult ToResult(const TrainedModel& model, const ModelFrames& frames, co
 }
 
 }  // namespace
+
+GrayFrame ReadPng(const std::string& path, int fit_width, int fit_height) {
+  return Translate([&] {
+    GrayImage g = ReadPngGray(path);
+    if (fit_width > 0 || fit_height > 0) {
+      if (fit_width <= 0 || fit_height <= 0)
+        Fail("read png '{}': the size to fit into must be positive, got {}x{}", path, fit_width, fit_height);
+      g = FitImage(g, fit_width, fit_height, 0);
+    }
+    return GrayFrame{g.width, g.height, std::move(g.pixels)};
+  });
+}
 
 Model::Model(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Model::Model(Model&&) noexcept = default;

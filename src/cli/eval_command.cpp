@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/cli.h"
-#include "experiments/bank_builder.h"
+#include "experiments/model_evaluation.h"
 #include "experiments/results_files.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
@@ -24,21 +24,18 @@ struct EvalArgs {
 void RunEval(const EvalArgs& a) {
   if (!a.json.empty()) CheckWritable(a.json, "JSON output");
   if (!a.csv.empty()) CheckWritable(a.csv, "CSV output");
-  ModuleBank bank = ModuleBank::Load(a.model);
+  const TrainedModel model = LoadTrainedModel(a.model);
   Dataset data = ReadDataset(a.data);
-  const std::vector<std::string> classes = BankClasses(bank);
-  const std::vector<double> views = a.views.empty() ? BankViews(bank) : ParseRange(a.views, "--views");
-  EstimateOptions options;
-  options.threads = a.threads;
-  if (a.soft > 0) {
-    options.soft_combination = true;
-    options.temperature = a.soft;
-  }
-  Evaluation ev = EvaluateBank(bank, data, a.data, classes, views, options);
+  EvaluateRequest request;
+  if (!a.views.empty()) request.views = ParseRange(a.views, "--views");
+  if (a.soft != 0) request.soft = a.soft;
+  request.paper = a.paper;
+  request.threads = a.threads;
+  const Evaluation ev = EvaluateModel(model, data, a.data, request, "eval");
   std::printf("%s", FormatComparisonTable(a.paper.empty() ? "eval" : a.paper, ev.groups).c_str());
   std::printf("eval: %zu test frames in %.2f s\n", ev.predictions.size(), ev.seconds);
   if (!a.json.empty()) {
-    const nlohmann::json j = EvaluationToJson(ev, a.model, a.data, a.paper, a.soft);
+    const nlohmann::json j = EvaluationJson(ev, model, a.data, request);
     WriteFileAtomic(a.json, DumpJson(j, 2) + "\n");
     std::printf("eval: wrote %s\n", a.json.c_str());
   }

@@ -32,6 +32,40 @@ diff <(grep '^frame' "$work/full.txt") "$work/inference.txt"
 [ "$(grep -c '^frame' "$work/inference.txt")" = 4 ]
 grep -q '^DA-TEST PG@0: RMS' "$work/full.txt"
 grep -q "^expected error: data set file '.*missing.h5' does not exist" "$work/full.txt"
+grep -q '^eval PG@0: RMS' "$work/full.txt"
+grep -q '^reproduce: wrote .* files, computed 1 runs' "$work/full.txt"
+[ -f "$work/out/reproduce/results.json" ]
+
+# A PNG of the model's size and a 640 x 480 one with the same frame pasted
+# at (400, 300) on black: estimate_png finds the hand in both, at the box
+# shifted by the offset, with the estimate of the raw frame.
+/usr/bin/python3 - "$work/out/images.raw" "$work/out" <<'PY'
+import struct, sys, zlib
+raw, out = open(sys.argv[1], "rb").read(), sys.argv[2]
+w, h = 16, 12
+for line in open(out + "/size.txt"):
+    w, h = map(int, line.split())
+frame = raw[:w * h]
+def png(path, width, height, pixels):
+    rows = b"".join(b"\0" + pixels[y * width:(y + 1) * width] for y in range(height))
+    chunk = lambda k, d: struct.pack(">I", len(d)) + k + d + struct.pack(">I", zlib.crc32(k + d) & 0xFFFFFFFF)
+    open(path, "wb").write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0))
+                           + chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
+png(out + "/frame.png", w, h, frame)
+big = bytearray(640 * 480)
+for y in range(h):
+    big[(300 + y) * 640 + 400:(300 + y) * 640 + 400 + w] = frame[y * w:(y + 1) * w]
+png(out + "/large.png", 640, 480, bytes(big))
+PY
+"$work/build/estimate_png" "$work/out/model.gtm" "$work/out/frame.png" "$work/out/large.png" | tee "$work/png.txt"
+grep -q "^model: .* classes PG WH, views 0$" "$work/png.txt"
+grep -q "large.png: 640x480 pixels$" "$work/png.txt"
+first=$(grep '^frame 0:' "$work/inference.txt" | sed 's/^frame 0: //')
+[ "$(grep '^estimate 0:' "$work/png.txt" | sed 's/^estimate 0: //; s/, [0-9]* kernels.*//')" = "$first" ]
+[ "$(grep '^estimate 1:' "$work/png.txt" | sed 's/^estimate 1: //; s/, [0-9]* kernels.*//')" = "$first" ]
+read -r x0 y0 < <(sed -n 's/^estimate 0: .*hand at x \([0-9]*\) y \([0-9]*\),.*/\1 \2/p' "$work/png.txt")
+read -r x1 y1 < <(sed -n 's/^estimate 1: .*hand at x \([0-9]*\) y \([0-9]*\),.*/\1 \2/p' "$work/png.txt")
+[ "$((x1 - x0))" = 400 ] && [ "$((y1 - y0))" = 300 ] || { echo "the hand's box did not move with the frame"; exit 1; }
 
 # Inference alone links none of HDF5, tinygltf or the renderer.
 needed() { readelf -d "$1" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p'; }
