@@ -55,8 +55,11 @@ test:
 	  wait $$hand; fetched=$$?; [ $$built = 0 ] && [ $$fetched = 0 ]
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600
 
+# docs/results.md is the results.md that reproduce writes: copied here, never
+# edited by hand (the CTest test results_page checks the copy).
 reproduce: build
 	./$(BUILD)/grasptune reproduce --out $(OUT)
+	cp $(OUT)/results.md docs/results.md
 
 # The ablation of issue 7: action-tuned with preset best, paper, and best with
 # one departure switched off (no-<departure>), on the `paper` data set.

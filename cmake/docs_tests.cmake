@@ -4,6 +4,13 @@
 add_test(NAME docs_check COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_docs.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(docs_check PROPERTIES TIMEOUT 60)
 
+# docs/results.md is the results.md of a reproduce: the parts that do not
+# depend on the run must be what the tiny reproduce's results.md says.
+add_test(NAME results_page
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_results_page.py ${CMAKE_SOURCE_DIR}/docs/results.md
+                 ${GT_REPRODUCE_DIR}/out/results.md --static)
+set_tests_properties(results_page PROPERTIES FIXTURES_REQUIRED reproduce_results TIMEOUT 60)
+
 # scripts/results_tables.py on the tiny reproduce's results.json.
 add_test(NAME results_tables
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/experiments/results_tables_test.py

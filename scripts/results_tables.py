@@ -1,10 +1,10 @@
 #!/usr/bin/python3
-"""The results tables of README.md and docs/results.md, from the
+"""The results tables of README.md and docs/results-<data set>.md, from the
 results.json that `grasptune reproduce --out OUT` wrote.
 
   scripts/results_tables.py OUT            print both blocks
-  scripts/results_tables.py OUT --update   rewrite them in README.md and docs/results.md
-  scripts/results_tables.py OUT --update --root DIR   ... in DIR/README.md and DIR/docs/results.md
+  scripts/results_tables.py OUT --update   rewrite them in README.md and docs/results-<data set>.md
+  scripts/results_tables.py OUT --update --root DIR   ... in DIR/README.md and DIR/docs/
 
 A block sits between the lines `<!-- results_tables: NAME -->` and
 `<!-- results_tables: end -->`; --update replaces what is between them and

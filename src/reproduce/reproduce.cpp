@@ -15,6 +15,7 @@
 #include "experiments/run_cache.h"
 #include "reproduce/reproduce_parts.h"
 #include "reproduce/reproduce_robust.h"
+#include "reproduce/results_page.h"
 #include "util/atomic_file.h"
 #include "util/json_text.h"
 #include "util/progress.h"
@@ -208,6 +209,8 @@ ReproduceSummary Reproduce(const ReproduceOptions& a, const ReproduceProgress& p
 
   const ReportContext ctx{a.out, a.hand, seconds, a.seed, a.quick, a.repeats, a.features, a.components};
   summary.written = WriteReport(ctx, datasets, entries);
+  WriteFileAtomic(a.out / "results.md", ResultsPageText(ctx, options.split.ToString(), datasets, entries));
+  summary.written.push_back("results.md");
   summary.results = ReproduceResultsJson(a, options, seconds, datasets, entries);
   WriteFileAtomic(a.out / "results.json", DumpJson(summary.results, 1) + "\n");
   summary.written.push_back("results.json");

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "../common/test_support.h"
 #include "util/json_text.h"
 
@@ -95,6 +97,20 @@ TEST(Reproduce, CancelledRunResumesAndWritesWhatItReturns) {
   EXPECT_EQ(Read(o.out / "results.json"), DumpJson(s.results, 1) + "\n");
   EXPECT_EQ(s.results["experiments"].size(), 2u);
   EXPECT_TRUE(fs::exists(o.out / "paper/DA-TEST/mean-pose-best/repeat-1.csv"));
+  // results.md (docs/results.md's source): per method the mean over the test
+  // sets of results.json's per-set means, with the smallest and largest.
+  const std::string page = Read(o.out / "results.md");
+  EXPECT_NE(std::find(s.written.begin(), s.written.end(), "results.md"), s.written.end());
+  for (const auto& e : s.results["experiments"]) {
+    std::vector<double> rms;
+    for (const auto& row : e["summary"]) rms.push_back(row["rms_mean"].get<double>());
+    ASSERT_EQ(rms.size(), 2u);
+    const std::string label = e["method"].get<std::string>();
+    const std::string want = fmt::format("| {} | {:.3f} ({:.3f}-{:.3f}) |", label, (rms[0] + rms[1]) / 2,
+                                         std::min(rms[0], rms[1]), std::max(rms[0], rms[1]));
+    EXPECT_NE(page.find(want), std::string::npos) << want << "\n" << page;
+  }
+  EXPECT_EQ(page.find(" s."), std::string::npos) << "no timings: the page is the same for the same run";
 
   // The same options again: everything from the cache, the same results but the timings.
   const ReproduceSummary again = Reproduce(o);
