@@ -89,8 +89,9 @@ struct ReproduceSummary {
 
 // Runs everything; throws Error naming the option or file at fault before
 // any output when an option is bad, ReproduceCancelled when cancelled.
-// `progress` and `cancelled` may be empty; they are called on the calling
-// thread or, for kStatus, from inside a repeat (never concurrently).
+// `progress` and `cancelled` may be empty. They are never called
+// concurrently: on the calling thread, except kGenerating, which comes from
+// the generator's worker threads one at a time.
 ReproduceSummary Reproduce(const ReproduceOptions& options, const ReproduceProgress& progress = nullptr,
                            const std::function<bool()>& cancelled = nullptr);
 
