@@ -7,10 +7,10 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "model/trained_model.h"
 #include "cli/cli.h"
-#include "reproduce/report_pictures.h"
 #include "dataset/dataset.h"
+#include "model/trained_model.h"
+#include "reproduce/report_pictures.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/image.h"

@@ -1,5 +1,6 @@
 #include "reproduce/results_page.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
