@@ -95,16 +95,17 @@ std::string ResultsPageText(const ReportContext& ctx, const std::string& split,
                             const std::vector<ReproduceDataset>& datasets, const std::vector<ReproduceEntry>& entries) {
   std::string md = fmt::format(
       "# Results\n\n"
-      "What `grasptune reproduce` measured. This page is written by the run into its output folder as "
-      "`results.md`, and `docs/results.md` is a copy of the one `make reproduce` writes: it is not edited by "
-      "hand. What the figures say, and where grasptune falls short, is in [findings.md](findings.md); every test "
-      "set, the pictures and what each method chose are in the run's `report.md`.\n\n"
+      "What `grasptune reproduce` measured. The run writes this page into its output folder as `results.md`; "
+      "`make reproduce` copies it to `docs/results.md`, which is never edited by hand (the next section says how "
+      "the run behind it was made). What the figures say, and where grasptune falls short, is in "
+      "[findings.md](findings.md); every test set, the pictures and what each method chose are in the run's "
+      "`report.md`.\n\n"
       "## How it was run\n\n"
-      "grasptune {}, seed {}, {} grid, {} repeats (independent action splits and training seeds), split {} "
+      "grasptune {}, seed {}, {} grid, {} repeat{} (independent action splits and training seeds), split {} "
       "(training / validation / test actions per class), features `{}` (D = {}). Every method of a repeat sees the "
       "same split, features and test frames.\n\n",
       kVersion, ctx.seed, ctx.quick ? "quick (one point per network, short training)" : "the full", ctx.repeats,
-      split, ctx.features, ctx.components);
+      ctx.repeats == 1 ? "" : "s", split, ctx.features, ctx.components);
   md += "| data set | classes | views (degrees) | actions per class | frames per action | frames |\n"
         "|---|---|---|---:|---:|---:|\n";
   for (const auto& d : datasets)
