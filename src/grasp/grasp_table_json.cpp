@@ -80,7 +80,7 @@ class ClassContext {
   size_t index_;
 };
 
-// A posture: an object keyed by the 16 joint names (hand/angles.h), or an
+// A posture: an object keyed by the 16 joint names (pose/angles.h), or an
 // array of 16 angles in that order; degrees, within the hand's joint limits.
 JointAngles ParsePosture(const json& v, const char* field, const ClassContext& cx) {
   JointAngles a = JointAngles::Zero();
