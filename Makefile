@@ -18,8 +18,8 @@ TSAN_TESTS ?= Generator|Bank|Estimate|Thread|Parallel|Concurrent|Pca|Hog|Blocked
 # The CI's sanitizer run: the readers of untrusted input (data sets, models,
 # PNG, glTF, grasp tables) and the stages they feed, under ASan + UBSan; the
 # pose sampling tests (minutes under ASan) are left to test-sanitize.
-SAN_INPUT_TARGETS = test_util test_hand test_grasp test_dataset test_nn test_bank
-SAN_INPUT_LABELS = ^(util|hand|grasp|dataset|nn|bank)$$
+SAN_INPUT_TARGETS = test_util test_pose test_hand test_grasp test_dataset test_nn test_bank test_model
+SAN_INPUT_LABELS = ^(util|pose|hand|grasp|dataset|nn|bank|model)$$
 SAN_INPUT_EXCLUDE = ^(PaperProtocol\.|Action\.|Synergy\.PaperRepeats)
 
 # Ninja (scripts/setup installs it) schedules the whole build at once, where
@@ -55,8 +55,11 @@ test:
 	  wait $$hand; fetched=$$?; [ $$built = 0 ] && [ $$fetched = 0 ]
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600
 
+# docs/results.md is the results.md that reproduce writes: copied here, never
+# edited by hand (the CTest test results_page checks the copy).
 reproduce: build
 	./$(BUILD)/grasptune reproduce --out $(OUT)
+	cp $(OUT)/results.md docs/results.md
 
 # The ablation of issue 7: action-tuned with preset best, paper, and best with
 # one departure switched off (no-<departure>), on the `paper` data set.

@@ -2,7 +2,7 @@
 // command line, long calls without the GIL.
 #include "py_common.h"
 #include "cpu_baseline_check.h"
-#include "hand/angles.h"
+#include "pose/angles.h"
 #include "util/version.h"
 
 namespace grasptune::python {
@@ -29,6 +29,7 @@ PYBIND11_MODULE(grasptune, m) {
   BindDataset(m);
   BindModel(m);
   BindImage(m);
+  BindReproduce(m);
 }
 
 }  // namespace grasptune::python

@@ -132,6 +132,9 @@ def without_timings(path):
 fresh = subprocess.run(**reproduce("fresh"), capture_output=True, text=True)
 check(fresh.returncode == 0, f"fresh reproduce exits 0 ({fresh.stderr[-500:]})")
 check("reused 0 runs" in fresh.stdout, "a fresh reproduce reuses nothing")
+# One run (and one predictions CSV) per experiment, method, preset and repeat.
+RUNS = len([f for f in files_under(os.path.join(WORK, "fresh", "out")) if f.endswith(".csv")])
+check(RUNS >= 90, f"the fresh run wrote a predictions CSV per run ({RUNS})")
 
 # Interrupted after its first finished repeat.
 p = subprocess.Popen(**reproduce("resumed"), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -146,29 +149,29 @@ check("interrupted (SIGINT)" in stderr, "reproduce, SIGINT: a message on stderr"
 check(temporaries(resumed) == [], f"reproduce, SIGINT: no temporary left ({temporaries(resumed)})")
 check(not os.path.exists(os.path.join(resumed, "out", "results.json")), "reproduce, SIGINT: no results.json")
 finished = [f for f in files_under(os.path.join(resumed, "cache")) if f.endswith(".run")]
-check(0 < len(finished) < 90, f"reproduce, SIGINT: some but not all of the 90 runs finished ({len(finished)})")
+check(0 < len(finished) < RUNS, f"reproduce, SIGINT: some but not all of the {RUNS} runs finished ({len(finished)})")
 
 # The rerun recomputes only what was not finished; a third reuses everything.
 again = subprocess.run(**reproduce("resumed"), capture_output=True, text=True)
 check(again.returncode == 0, f"resumed reproduce exits 0 ({again.stderr[-500:]})")
 check(f"reused {len(finished)} runs" in again.stdout, f"the rerun reuses the {len(finished)} finished runs")
 third = subprocess.run(**reproduce("resumed"), capture_output=True, text=True)
-check(third.returncode == 0 and "reused 90 runs" in third.stdout and "computed 0" in third.stdout,
-      "a third run reuses all 90 runs and computes none")
+check(third.returncode == 0 and f"reused {RUNS} runs" in third.stdout and "computed 0" in third.stdout,
+      f"a third run reuses all {RUNS} runs and computes none")
 
 ref = os.path.join(WORK, "fresh", "out")
 got = os.path.join(resumed, "out")
 check(without_timings(os.path.join(got, "results.json")) == without_timings(os.path.join(ref, "results.json")),
       "results.json of the resumed run equals the fresh run's, timings aside")
 csvs = [f for f in files_under(ref) if f.endswith(".csv")]
-check(len(csvs) == 90 and files_under(got) == files_under(ref), "the same files as the fresh run")
+check(len(csvs) == RUNS and files_under(got) == files_under(ref), "the same files as the fresh run")
 _, mismatch, errors = filecmp.cmpfiles(ref, got, csvs + [f for f in files_under(ref) if f.endswith(".png")],
                                        shallow=False)
 check(mismatch == [] and errors == [], f"every CSV and picture byte for byte the fresh run's ({mismatch + errors})")
 
 # --fresh recomputes every run.
 forced = subprocess.run(**reproduce("resumed", ["--fresh"]), capture_output=True, text=True)
-check(forced.returncode == 0 and "reused 0 runs" in forced.stdout and "computed 90" in forced.stdout,
+check(forced.returncode == 0 and "reused 0 runs" in forced.stdout and f"computed {RUNS}" in forced.stdout,
       "--fresh recomputes every run")
 
 finish("check(s) failed")
