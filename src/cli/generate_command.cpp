@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "cli/cli.h"
 #include "dataset/dataset_presets.h"
@@ -26,6 +27,7 @@ struct GenerateArgs {
   std::string grasp_table;
   std::string scatter = "synergy";
   std::string view_plan = "grid";
+  bool augment = false;
   bool quiet = false;
 };
 
@@ -60,6 +62,13 @@ GenerateOptions Resolve(const CLI::App& cmd, const GenerateArgs& args, const Gen
   if (has("--view-margin-deg")) o.view_margin_deg = given.view_margin_deg;
   if (has("--supersample")) o.render.supersample = given.render.supersample;
   if (has("--render-object")) o.render_object = given.render_object;
+  if (args.augment) o.augment = AugmentOptions::Default();
+  if (has("--augment-shift-px")) o.augment.shift_px = given.augment.shift_px;
+  if (has("--augment-distance")) o.augment.distance = given.augment.distance;
+  if (has("--augment-roll-deg")) o.augment.roll_deg = given.augment.roll_deg;
+  if (has("--augment-ambient")) o.augment.ambient = given.augment.ambient;
+  if (has("--augment-gain")) o.augment.gain = given.augment.gain;
+  if (has("--augment-background")) o.augment.background_max = given.augment.background_max;
   if (has("--grasp-table")) o.grasp_table = std::make_shared<const GraspTable>(LoadGraspTable(args.grasp_table));
   return o;
 }
@@ -158,6 +167,30 @@ void AddGenerateCommand(CLI::App& app) {
   cmd->add_option("--grasp-table", args->grasp_table,
                   "JSON grasp table (docs/grasp-tables.md; e.g. examples/grasp_tripod.json): its classes "
                   "are added to the built-in ones, or replace those of the same name");
+  cmd->add_flag("--augment", args->augment,
+                "Render every action, from each of its views, with its own camera jitter, lighting and gray "
+                "background, drawn from the seed and fixed over the action's frames (docs/data-engine.md): "
+                "shift 6 px, distance 0.08, roll 8 deg, ambient 0.05, gain 0.2, background 40; the --augment-* "
+                "options below set one bound each (0: that draw off)");
+  const AugmentOptions off;
+  cmd->add_option("--augment-shift-px", options->augment.shift_px,
+                  "The hand moves by a uniform draw within +-this many pixels in x and in y")
+      ->default_str(fmt::format("{}", off.shift_px));
+  cmd->add_option("--augment-distance", options->augment.distance,
+                  "The camera distance times a uniform draw within 1 +- this")
+      ->default_str(fmt::format("{}", off.distance));
+  cmd->add_option("--augment-roll-deg", options->augment.roll_deg,
+                  "The camera rolls about its viewing axis by a uniform draw within +-this")
+      ->default_str(fmt::format("{}", off.roll_deg));
+  cmd->add_option("--augment-ambient", options->augment.ambient,
+                  "The ambient share of the shading (0.15) plus a uniform draw within +-this")
+      ->default_str(fmt::format("{}", off.ambient));
+  cmd->add_option("--augment-gain", options->augment.gain,
+                  "Every shade times a uniform draw within 1 +- this (the light's strength)")
+      ->default_str(fmt::format("{}", off.gain));
+  cmd->add_option("--augment-background", options->augment.background_max,
+                  "The background's gray level, uniform in 0..this")
+      ->default_str(fmt::format("{}", off.background_max));
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");
   cmd->add_option("-o,--output", args->output, "Output HDF5 file")->required();
   cmd->callback([cmd, args, options] { RunGenerate(*args, Resolve(*cmd, *args, *options)); });

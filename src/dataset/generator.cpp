@@ -71,6 +71,11 @@ std::vector<View> ActionViews(const GenerateOptions& options, uint64_t action_se
   return views;
 }
 
+std::vector<RenderVariation> ActionRenderVariations(const GenerateOptions& options, uint64_t action_seed) {
+  return ActionVariations(options.augment, options.render.ambient, action_seed,
+                          ActionViews(options, action_seed).size());
+}
+
 Dataset GenerateDataset(const GenerateOptions& options, GenerateSummary* summary,
                         const std::function<void(long, long)>& progress) {
   std::string why;
@@ -84,8 +89,12 @@ Dataset GenerateDataset(const GenerateOptions& options, GenerateSummary* summary
   const long num_classes = long(options.classes.size()), per_class = options.actions;
   const long num_actions = num_classes * per_class;
   std::vector<std::vector<View>> views(num_actions);  // per action
-  for (long a = 0; a < num_actions; ++a)
-    views[a] = ActionViews(options, ActionSeed(options.seed, options.classes[a / per_class], int(a % per_class)));
+  std::vector<std::vector<RenderVariation>> variations(num_actions);
+  for (long a = 0; a < num_actions; ++a) {
+    const uint64_t action_seed = ActionSeed(options.seed, options.classes[a / per_class], int(a % per_class));
+    views[a] = ActionViews(options, action_seed);
+    variations[a] = ActionVariations(options.augment, options.render.ambient, action_seed, views[a].size());
+  }
   const long num_views = long(views.front().size());
   const long num_frames = options.action.frames;
   const long total = num_actions * num_views * num_frames;
@@ -144,7 +153,7 @@ Dataset GenerateDataset(const GenerateOptions& options, GenerateSummary* summary
     const TriangleMesh* object = options.render_object ? &objects[a] : nullptr;
     for (long v = 0; v < num_views; ++v) {
       const size_t slot = size_t((a * num_views + v) * num_frames + f);
-      GrayImage image = renderer.Render(mesh, views[a][v], object);
+      GrayImage image = renderer.Render(mesh, views[a][v], object, variations[a][v]);
       GT_CHECK(image.width == d.width && image.height == d.height);
       std::copy(image.pixels.begin(), image.pixels.end(),
                 d.images.begin() + slot * d.pixels_per_image());

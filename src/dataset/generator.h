@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "dataset/augmentation.h"
 #include "dataset/dataset.h"
 #include "grasp/action.h"
 #include "grasp/grasp_table.h"
@@ -35,6 +36,9 @@ struct GenerateOptions {
   double view_jitter_deg = 0;
   int random_views = 1;
   double view_margin_deg = 2.5;
+  // Camera jitter, lighting and background drawn per action and view
+  // (dataset/augmentation.h); off by default (the paper's renders).
+  AugmentOptions augment;
   uint64_t seed = 1;
   std::string hand_path;  // empty: HandModel::DefaultPath()
   int threads = 0;        // 0: all cores
@@ -73,5 +77,7 @@ GenerateOptions::ViewPlan StringToViewPlan(const std::string& s);  // throws Err
 // The views of one action under options.view_plan (grid order for kGrid and
 // kJittered). `action_seed` is ActionSeed's value for the action.
 std::vector<View> ActionViews(const GenerateOptions& options, uint64_t action_seed);
+// Their render variations under options.augment (one per view, same order).
+std::vector<RenderVariation> ActionRenderVariations(const GenerateOptions& options, uint64_t action_seed);
 
 }  // namespace grasptune

@@ -59,6 +59,7 @@ bool GenerateOptions::IsValid(std::string* error) const {
   std::string why;
   if (!action.IsValid(&why)) return fail(why);
   if (!render.IsValid(&why)) return fail(why);
+  if (!augment.IsValid(render.ambient, &why)) return fail(why);
   if (threads < 0) return fail(fmt::format("threads {}: must be 0 (all cores) or more", threads));
   // The whole set is held in memory before it is written.
   const double views_per_action =
@@ -98,6 +99,9 @@ std::string GenerateOptions::ToJson() const {
     if (view_plan == ViewPlan::kJittered) j["view_jitter_deg"] = view_jitter_deg;
     if (view_plan == ViewPlan::kRandom) j["random_views"] = random_views, j["view_margin_deg"] = view_margin_deg;
   }
+  // Only when something is drawn, so that plain data sets (and their cache
+  // keys) stay.
+  if (augment.enabled()) j["augment"] = augment.ToJson();
   j["seed"] = seed;
   j["hand"] = hand_path.empty() ? std::string("default") : hand_path;
   // Only with a user's table, so that the built-in data sets (and their

@@ -51,6 +51,13 @@ OrbitFrame OrbitFrameFromHand(const HandModel& hand) {
 
 Camera MakeOrbitCamera(const OrbitFrame& frame, const View& view, const RenderOptions& options,
                        int supersample) {
+  return MakeOrbitCamera(frame, view, options, supersample, RenderVariation{});
+}
+
+Camera MakeOrbitCamera(const OrbitFrame& frame, const View& view, const RenderOptions& options,
+                       int supersample, const RenderVariation& variation) {
+  std::string why;
+  if (!variation.IsValid(&why)) Fail("render variation: {}", why);
   if (!std::isfinite(view.azimuth_deg) || !std::isfinite(view.elevation_deg) ||
       std::abs(view.elevation_deg) >= 90)
     Fail("view (azimuth {} deg, elevation {} deg): azimuth must be finite and elevation in (-90, 90)",
@@ -60,15 +67,21 @@ Camera MakeOrbitCamera(const OrbitFrame& frame, const View& view, const RenderOp
   Eigen::Vector3f horizontal = float(std::cos(a)) * frame.palm + float(std::sin(a)) * frame.thumb;
   Camera c;
   c.back = (float(std::cos(e)) * horizontal + float(std::sin(e)) * frame.up).normalized();
-  c.eye = frame.pivot + float(options.distance_m) * c.back;
+  c.eye = frame.pivot + float(options.distance_m * variation.distance_scale) * c.back;
   // up x back keeps the finger axis pointing up in the image for |e| < 90.
   c.right = frame.up.cross(c.back).normalized();
   c.up = c.back.cross(c.right);
+  if (variation.roll_deg != 0) {
+    const float cr = float(std::cos(variation.roll_deg * deg)), sr = float(std::sin(variation.roll_deg * deg));
+    const Eigen::Vector3f right = cr * c.right + sr * c.up, up = cr * c.up - sr * c.right;
+    c.right = right;
+    c.up = up;
+  }
   c.width = options.width * supersample;
   c.height = options.height * supersample;
   c.focal = float(0.5 * c.height / std::tan(0.5 * options.fov_deg * deg));
-  c.cx = 0.5f * c.width;
-  c.cy = 0.5f * c.height;
+  c.cx = float(0.5 * c.width + variation.shift_x_px * supersample);
+  c.cy = float(0.5 * c.height + variation.shift_y_px * supersample);
   return c;
 }
 

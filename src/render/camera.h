@@ -10,6 +10,7 @@ namespace grasptune {
 class HandModel;
 struct RenderOptions;
 struct View;
+struct RenderVariation;
 
 // Orthonormal frame the camera orbits in. `up` runs from the wrist towards the
 // fingertips, `palm` points out of the palm, `thumb` towards the thumb side.
@@ -45,8 +46,12 @@ struct Camera {
 };
 
 // Throws Error naming the view if elevation is outside (-90, 90) or an angle
-// is not finite. `supersample` scales the raster (1 = output pixels).
+// is not finite. `supersample` scales the raster (1 = output pixels). A
+// variation moves the principal point (shift), the eye along its axis
+// (distance) and turns right and up about the viewing axis (roll).
 Camera MakeOrbitCamera(const OrbitFrame& frame, const View& view, const RenderOptions& options,
                        int supersample);
+Camera MakeOrbitCamera(const OrbitFrame& frame, const View& view, const RenderOptions& options,
+                       int supersample, const RenderVariation& variation);
 
 }  // namespace grasptune

@@ -250,20 +250,28 @@ void RasterizeMesh(const TriangleMesh& mesh, const Camera& camera, const RasterO
   }
 }
 
-GrayImage Resolve(const SampleBuffer& buffer, int ss) {
+GrayImage Resolve(const SampleBuffer& buffer, int ss, float gain, int background) {
   GT_CHECK(ss >= 1 && buffer.width % ss == 0 && buffer.height % ss == 0);
+  GT_CHECK(background >= 0 && background <= 255 && gain >= 0);
   GrayImage out(buffer.width / ss, buffer.height / ss);
+  if (background > 0) std::fill(out.pixels.begin(), out.pixels.end(), uint8_t(background));
   if (buffer.x0 > buffer.x1) return out;
-  const float scale = 255.f / float(ss * ss);
+  const bool plain = gain == 1 && background == 0;  // the plain render's arithmetic, unchanged
+  const float scale = 255.f / float(ss * ss), shade_scale = scale * gain;
+  const float per_sample_background = float(background) / float(ss * ss);
   const int px0 = buffer.x0 / ss, px1 = buffer.x1 / ss;
   for (int y = buffer.y0 / ss; y <= buffer.y1 / ss; ++y) {
     for (int x = px0; x <= px1; ++x) {
       float sum = 0;
+      int uncovered = 0;
       for (int j = 0; j < ss; ++j) {
-        const float* row = &buffer.shade[size_t(y * ss + j) * buffer.width + size_t(x) * ss];
-        for (int i = 0; i < ss; ++i) sum += row[i];
+        const size_t at = size_t(y * ss + j) * buffer.width + size_t(x) * ss;
+        const float* row = &buffer.shade[at];
+        const float* depth = &buffer.inv_depth[at];
+        for (int i = 0; i < ss; ++i) sum += row[i], uncovered += depth[i] > 0 ? 0 : 1;
       }
-      out.at(x, y) = uint8_t(std::min(255, int(sum * scale + 0.5f)));
+      const float level = plain ? sum * scale + 0.5f : sum * shade_scale + float(uncovered) * per_sample_background + 0.5f;
+      out.at(x, y) = uint8_t(std::min(255, int(level)));
     }
   }
   return out;

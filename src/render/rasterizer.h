@@ -46,7 +46,9 @@ struct VertexScratch {
 void RasterizeMesh(const TriangleMesh& mesh, const Camera& camera, const RasterOptions& options,
                    VertexScratch& scratch, SampleBuffer& buffer);
 
-// Averages each supersample x supersample block into one gray pixel.
-GrayImage Resolve(const SampleBuffer& buffer, int supersample);
+// Averages each supersample x supersample block into one gray pixel: the
+// shades times `gain`, and `background` (a gray level) for the block's
+// samples that no surface covers.
+GrayImage Resolve(const SampleBuffer& buffer, int supersample, float gain = 1, int background = 0);
 
 }  // namespace grasptune

@@ -24,4 +24,27 @@ bool RenderOptions::IsValid(std::string* error) const {
   return true;
 }
 
+bool RenderVariation::IsPlain() const {
+  return shift_x_px == 0 && shift_y_px == 0 && distance_scale == 1 && roll_deg == 0 && ambient < 0 && gain == 1 &&
+         background == 0;
+}
+
+bool RenderVariation::IsValid(std::string* error) const {
+  auto fail = [&](std::string message) {
+    if (error) *error = std::move(message);
+    return false;
+  };
+  if (!(std::isfinite(shift_x_px) && std::isfinite(shift_y_px) && std::abs(shift_x_px) <= 1000 &&
+        std::abs(shift_y_px) <= 1000))
+    return fail(fmt::format("shift ({}, {}) px: must be finite, at most 1000 px", shift_x_px, shift_y_px));
+  if (!(distance_scale >= 0.1 && distance_scale <= 10))
+    return fail(fmt::format("distance scale {}: must be in [0.1, 10]", distance_scale));
+  if (!(std::isfinite(roll_deg) && std::abs(roll_deg) <= 180))
+    return fail(fmt::format("roll {} deg: must be in [-180, 180]", roll_deg));
+  if (!(ambient <= 1) || std::isnan(ambient)) return fail(fmt::format("ambient {}: must be at most 1 (< 0: the render options')", ambient));
+  if (!(gain >= 0 && gain <= 10)) return fail(fmt::format("gain {}: must be in [0, 10]", gain));
+  if (background < 0 || background > 255) return fail(fmt::format("background level {}: must be 0..255", background));
+  return true;
+}
+
 }  // namespace grasptune

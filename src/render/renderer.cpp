@@ -39,24 +39,24 @@ Renderer::Renderer(const HandModel& hand, const RenderOptions& options)
 Renderer::Renderer(const OrbitFrame& frame, const RenderOptions& options)
     : options_(Checked(options)), frame_(frame) {}
 
-Camera Renderer::CameraFor(const View& view) const {
-  return MakeOrbitCamera(frame_, view, options_, 1);
+Camera Renderer::CameraFor(const View& view, const RenderVariation& variation) const {
+  return MakeOrbitCamera(frame_, view, options_, 1, variation);
 }
 
-GrayImage Renderer::Render(const TriangleMesh& mesh, const View& view,
-                           const TriangleMesh* extra) const {
+GrayImage Renderer::Render(const TriangleMesh& mesh, const View& view, const TriangleMesh* extra,
+                           const RenderVariation& variation) const {
   CheckMesh(mesh, "hand");
   if (extra) CheckMesh(*extra, "extra");
   const int ss = options_.supersample;
-  const Camera camera = MakeOrbitCamera(frame_, view, options_, ss);
+  const Camera camera = MakeOrbitCamera(frame_, view, options_, ss, variation);
   Scratch& s = t_scratch;
   s.samples.Reset(camera.width, camera.height);
   RasterOptions raster;
-  raster.ambient = float(options_.ambient);
+  raster.ambient = float(variation.ambient >= 0 ? variation.ambient : options_.ambient);
   raster.cull_backfaces = options_.cull_backfaces;
   RasterizeMesh(mesh, camera, raster, s.vertices, s.samples);
   if (extra) RasterizeMesh(*extra, camera, raster, s.vertices, s.samples);
-  return Resolve(s.samples, ss);
+  return Resolve(s.samples, ss, float(variation.gain), variation.background);
 }
 
 }  // namespace grasptune

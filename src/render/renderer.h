@@ -20,6 +20,20 @@ struct View {
   double elevation_deg = 0;
 };
 
+// One render's departures from the fixed camera and light, for training
+// frames that differ as camera frames do (GenerateOptions::augment). The
+// default is the plain render.
+struct RenderVariation {
+  double shift_x_px = 0, shift_y_px = 0;  // the image moves by this (output pixels; +x right, +y down)
+  double distance_scale = 1;              // the camera's distance from the pivot, times this
+  double roll_deg = 0;                    // the camera turned counter-clockwise about its viewing axis: the image turns clockwise
+  double ambient = -1;                    // the ambient share of the shade (< 0: RenderOptions::ambient)
+  double gain = 1;                        // every shade times this (the light's strength; saturates at 255)
+  int background = 0;                     // gray level where no surface is (covered share of a pixel blends)
+  bool IsPlain() const;
+  bool IsValid(std::string* error) const;
+};
+
 struct RenderOptions {
   int width = 98;   // the paper's 135x98 images are 98 wide, 135 high
   int height = 135;
@@ -45,12 +59,12 @@ class Renderer {
   const RenderOptions& options() const { return options_; }
   const OrbitFrame& frame() const { return frame_; }
   // The camera of a view in OUTPUT pixel units (supersample 1). Throws Error
-  // for an invalid view.
-  Camera CameraFor(const View& view) const;
+  // for an invalid view or variation.
+  Camera CameraFor(const View& view, const RenderVariation& variation = {}) const;
   // Renders the mesh (and optionally a second mesh, e.g. the grasped object).
-  // Throws Error for an invalid view.
-  GrayImage Render(const TriangleMesh& mesh, const View& view,
-                   const TriangleMesh* extra = nullptr) const;
+  // Throws Error for an invalid view or variation.
+  GrayImage Render(const TriangleMesh& mesh, const View& view, const TriangleMesh* extra = nullptr,
+                   const RenderVariation& variation = {}) const;
 
  private:
   RenderOptions options_;

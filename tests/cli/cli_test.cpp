@@ -102,6 +102,22 @@ TEST(GenerateCommand, BadInputFailsBeforeWorkAndLeavesNoFile) {
     EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
 }
 
+TEST(GenerateCommand, AugmentIsRecordedAndBadBoundsAreRefused) {
+  const fs::path out = Dir() / "augmented.h5";
+  ASSERT_EQ(RunArgs(Generate(out, {"--augment", "--augment-roll-deg", "3", "--augment-background", "0"})), 0);
+  const auto j = ParseJson(ReadDataset(out).generator_options_json);
+  ASSERT_TRUE(j.contains("augment"));
+  EXPECT_EQ(j["augment"]["shift_px"].get<double>(), 6);  // --augment's own
+  EXPECT_EQ(j["augment"]["roll_deg"].get<double>(), 3);  // given
+  EXPECT_EQ(j["augment"]["background_max"].get<int>(), 0);
+  EXPECT_FALSE(ParseJson(ReadDataset(SharedSet()).generator_options_json).contains("augment"));
+  const fs::path bad = Dir() / "bad.h5";
+  EXPECT_EQ(RunArgs(Generate(bad, {"--augment-roll-deg", "40"})), 1);
+  EXPECT_EQ(RunArgs(Generate(bad, {"--augment", "--augment-shift-px", "-2"})), 1);
+  EXPECT_EQ(RunArgs(Generate(bad, {"--augment-background", "300"})), 1);
+  EXPECT_FALSE(fs::exists(bad));
+}
+
 TEST(PreviewCommand, WritesALabelledSheet) {
   const fs::path png = Dir() / "sheet.png";
   ASSERT_EQ(RunArgs({"preview", SharedSet().string(), "-o", png.string(), "--actions", "2",
