@@ -7,6 +7,7 @@
 
 #include "cli/cli.h"
 #include "experiments/bank_builder.h"
+#include "experiments/perturbation.h"
 #include "experiments/results_files.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
@@ -16,7 +17,7 @@ namespace grasptune {
 namespace {
 
 struct EvalArgs {
-  std::string model, data, views, json, csv, paper;
+  std::string model, data, views, json, csv, paper, perturb;
   double soft = 0;
   int threads = 0;
 };
@@ -26,6 +27,17 @@ void RunEval(const EvalArgs& a) {
   if (!a.csv.empty()) CheckWritable(a.csv, "CSV output");
   ModuleBank bank = ModuleBank::Load(a.model);
   Dataset data = ReadDataset(a.data);
+  if (!a.perturb.empty()) {
+    // What ROBUST does to the test frames, with its seed (the noise draws).
+    const Perturbation* p = nullptr;
+    std::string known;
+    for (const auto& q : RobustPerturbations()) {
+      if (q.name == a.perturb) p = &q;
+      known += (known.empty() ? "" : ", ") + q.name;
+    }
+    if (!p) Fail("--perturb '{}': unknown perturbation (known: {})", a.perturb, known);
+    ApplyPerturbation(*p, data.images.data(), data.size(), data.width, data.height, 1, a.threads);
+  }
   const std::vector<std::string> classes = BankClasses(bank);
   const std::vector<double> views = a.views.empty() ? BankViews(bank) : ParseRange(a.views, "--views");
   EstimateOptions options;
@@ -62,6 +74,8 @@ void AddEvalCommand(CLI::App& app) {
   cmd->add_option("--csv", a->csv, "Write per-frame predictions as CSV");
   cmd->add_option("--paper", a->paper, "Print the paper's figures of this experiment beside ours (DA-TEST, DV-TEST-1, DV-TEST-2)");
   cmd->add_option("--soft", a->soft, "Soft combination of all modules with this temperature (0: off, the paper's rule)");
+  cmd->add_option("--perturb", a->perturb,
+                  "Perturb every frame first as ROBUST does (shift-x-3, gamma-1.5, blur-3x3, ...; docs/results.md)");
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)");
   cmd->callback([a] { RunEval(*a); });
 }

@@ -206,6 +206,15 @@ TEST(EstimateCommand, TrainEstimateAnyPngAndWrongDataSetSize) {
   EXPECT_EQ(RunArgs({"estimate", model.string(), other.string(), "--csv", csv4.string()}), 1);
   EXPECT_FALSE(fs::exists(csv4));
   EXPECT_EQ(RunArgs({"estimate", data.string(), png.string()}), 1);  // not a model file
+  // eval --perturb: ROBUST's perturbation of the test frames changes the
+  // metrics written; an unknown name is an error before any work.
+  const fs::path plain_json = Dir() / "plain.json", blurred_json = Dir() / "blurred.json";
+  ASSERT_EQ(RunArgs({"eval", model.string(), data.string(), "--json", plain_json.string()}), 0);
+  ASSERT_EQ(RunArgs({"eval", model.string(), data.string(), "--perturb", "shift-x-6", "--json",
+                     blurred_json.string()}),
+            0);
+  EXPECT_NE(ReadFile(plain_json, "plain"), ReadFile(blurred_json, "perturbed"));
+  EXPECT_EQ(RunArgs({"eval", model.string(), data.string(), "--perturb", "sideways"}), 1);
 }
 
 // estimate --json gives each angle's SD; --mixture the selected module's
