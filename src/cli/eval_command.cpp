@@ -25,19 +25,20 @@ struct EvalArgs {
 void RunEval(const EvalArgs& a) {
   if (!a.json.empty()) CheckWritable(a.json, "JSON output");
   if (!a.csv.empty()) CheckWritable(a.csv, "CSV output");
-  ModuleBank bank = ModuleBank::Load(a.model);
-  Dataset data = ReadDataset(a.data);
+  // What ROBUST does to the test frames, with its seed (the noise draws);
+  // the name is checked before anything is read.
+  const Perturbation* perturb = nullptr;
   if (!a.perturb.empty()) {
-    // What ROBUST does to the test frames, with its seed (the noise draws).
-    const Perturbation* p = nullptr;
     std::string known;
     for (const auto& q : RobustPerturbations()) {
-      if (q.name == a.perturb) p = &q;
+      if (q.name == a.perturb) perturb = &q;
       known += (known.empty() ? "" : ", ") + q.name;
     }
-    if (!p) Fail("--perturb '{}': unknown perturbation (known: {})", a.perturb, known);
-    ApplyPerturbation(*p, data.images.data(), data.size(), data.width, data.height, 1, a.threads);
+    if (!perturb) Fail("--perturb '{}': unknown perturbation (known: {})", a.perturb, known);
   }
+  ModuleBank bank = ModuleBank::Load(a.model);
+  Dataset data = ReadDataset(a.data);
+  if (perturb) ApplyPerturbation(*perturb, data.images.data(), data.size(), data.width, data.height, 1, a.threads);
   const std::vector<std::string> classes = BankClasses(bank);
   const std::vector<double> views = a.views.empty() ? BankViews(bank) : ParseRange(a.views, "--views");
   EstimateOptions options;
