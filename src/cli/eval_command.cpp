@@ -7,6 +7,7 @@
 
 #include "cli/cli.h"
 #include "experiments/model_evaluation.h"
+#include "experiments/perturbation.h"
 #include "experiments/results_files.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
@@ -16,7 +17,7 @@ namespace grasptune {
 namespace {
 
 struct EvalArgs {
-  std::string model, data, views, json, csv, paper;
+  std::string model, data, views, json, csv, paper, perturb;
   double soft = 0;
   int threads = 0;
 };
@@ -24,8 +25,20 @@ struct EvalArgs {
 void RunEval(const EvalArgs& a) {
   if (!a.json.empty()) CheckWritable(a.json, "JSON output");
   if (!a.csv.empty()) CheckWritable(a.csv, "CSV output");
+  // What ROBUST does to the test frames, with its seed (the noise draws);
+  // the name is checked before anything is read.
+  const Perturbation* perturb = nullptr;
+  if (!a.perturb.empty()) {
+    std::string known;
+    for (const auto& q : RobustPerturbations()) {
+      if (q.name == a.perturb) perturb = &q;
+      known += (known.empty() ? "" : ", ") + q.name;
+    }
+    if (!perturb) Fail("--perturb '{}': unknown perturbation (known: {})", a.perturb, known);
+  }
   const TrainedModel model = LoadTrainedModel(a.model);
   Dataset data = ReadDataset(a.data);
+  if (perturb) ApplyPerturbation(*perturb, data.images.data(), data.size(), data.width, data.height, 1, a.threads);
   EvaluateRequest request;
   if (!a.views.empty()) request.views = ParseRange(a.views, "--views");
   if (a.soft != 0) request.soft = a.soft;
@@ -59,6 +72,8 @@ void AddEvalCommand(CLI::App& app) {
   cmd->add_option("--csv", a->csv, "Write per-frame predictions as CSV");
   cmd->add_option("--paper", a->paper, "Print the paper's figures of this experiment beside ours (DA-TEST, DV-TEST-1, DV-TEST-2)");
   cmd->add_option("--soft", a->soft, "Soft combination of all modules with this temperature (0: off, the paper's rule)");
+  cmd->add_option("--perturb", a->perturb,
+                  "Perturb every frame first as ROBUST does (shift-x-3, gamma-1.5, blur-3x3, ...; docs/results.md)");
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)");
   cmd->callback([a] { RunEval(*a); });
 }

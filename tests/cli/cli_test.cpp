@@ -102,6 +102,22 @@ TEST(GenerateCommand, BadInputFailsBeforeWorkAndLeavesNoFile) {
     EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
 }
 
+TEST(GenerateCommand, AugmentIsRecordedAndBadBoundsAreRefused) {
+  const fs::path out = Dir() / "augmented.h5";
+  ASSERT_EQ(RunArgs(Generate(out, {"--augment", "--augment-roll-deg", "3", "--augment-background", "0"})), 0);
+  const auto j = ParseJson(ReadDataset(out).generator_options_json);
+  ASSERT_TRUE(j.contains("augment"));
+  EXPECT_EQ(j["augment"]["shift_px"].get<double>(), 6);  // --augment's own
+  EXPECT_EQ(j["augment"]["roll_deg"].get<double>(), 3);  // given
+  EXPECT_EQ(j["augment"]["background_max"].get<int>(), 0);
+  EXPECT_FALSE(ParseJson(ReadDataset(SharedSet()).generator_options_json).contains("augment"));
+  const fs::path bad = Dir() / "bad.h5";
+  EXPECT_EQ(RunArgs(Generate(bad, {"--augment-roll-deg", "40"})), 1);
+  EXPECT_EQ(RunArgs(Generate(bad, {"--augment", "--augment-shift-px", "-2"})), 1);
+  EXPECT_EQ(RunArgs(Generate(bad, {"--augment-background", "300"})), 1);
+  EXPECT_FALSE(fs::exists(bad));
+}
+
 TEST(PreviewCommand, WritesALabelledSheet) {
   const fs::path png = Dir() / "sheet.png";
   ASSERT_EQ(RunArgs({"preview", SharedSet().string(), "-o", png.string(), "--actions", "2",
@@ -190,6 +206,15 @@ TEST(EstimateCommand, TrainEstimateAnyPngAndWrongDataSetSize) {
   EXPECT_EQ(RunArgs({"estimate", model.string(), other.string(), "--csv", csv4.string()}), 1);
   EXPECT_FALSE(fs::exists(csv4));
   EXPECT_EQ(RunArgs({"estimate", data.string(), png.string()}), 1);  // not a model file
+  // eval --perturb: ROBUST's perturbation of the test frames changes the
+  // metrics written; an unknown name is an error before any work.
+  const fs::path plain_json = Dir() / "plain.json", blurred_json = Dir() / "blurred.json";
+  ASSERT_EQ(RunArgs({"eval", model.string(), data.string(), "--json", plain_json.string()}), 0);
+  ASSERT_EQ(RunArgs({"eval", model.string(), data.string(), "--perturb", "shift-x-6", "--json",
+                     blurred_json.string()}),
+            0);
+  EXPECT_NE(ReadFile(plain_json, "plain"), ReadFile(blurred_json, "perturbed"));
+  EXPECT_EQ(RunArgs({"eval", model.string(), data.string(), "--perturb", "sideways"}), 1);
 }
 
 // estimate --json gives each angle's SD; --mixture the selected module's
