@@ -20,7 +20,7 @@ struct TrainRequest {
   uint64_t seed = 1;
   int components = 30;
   std::string features = "pca";
-  std::string preset = "best";  // "best", "paper" or "no-<departure>"
+  std::string preset = "best";  // "best", "paper", "paper-strict", "no-<departure>" or "paper+<departure>"
   bool quick = false;           // one grid point per network (a smoke test)
   int threads = 0;
   // Overrides of the preset; empty or negative: the preset's.
