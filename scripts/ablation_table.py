@@ -66,7 +66,13 @@ def main(out, dataset="paper"):
         if p == "best":
             what = "grasptune's defaults"
         elif p == "paper":
-            what = "every departure off (the paper's configuration)"
+            kept = [n for n, d in departures.items() if d.get("in_paper")]
+            what = "every departure off but " + ", ".join(kept) if kept else "every departure off"
+            what += " (the paper's configuration)"
+        elif p == "paper-strict":
+            what = "every departure off (the MDN alone)"
+        elif p.startswith("paper+") and p[6:] in departures:
+            what = "the paper's configuration with " + departures[p[6:]]["best"]
         elif p.startswith("no-") and p[3:] in departures:
             what = "as the paper: " + departures[p[3:]]["paper"]
         else:
