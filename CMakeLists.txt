@@ -231,7 +231,10 @@ function(grasptune_module name)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
   if(srcs)
     add_library(gt_${name} STATIC ${srcs})
-    target_include_directories(gt_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
+    # include/: the public headers of plain option structs the libraries share
+    # with the API (grasptune/train_settings.h).
+    target_include_directories(gt_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/include
+                                                 ${CMAKE_BINARY_DIR}/generated)
     target_link_libraries(gt_${name} PUBLIC ${M_DEPS} PRIVATE grasptune_warnings)
     # GLUE: off the hot paths, compiled as glue code (above); the others
     # share one precompiled header (gt_util makes it).
@@ -246,7 +249,8 @@ function(grasptune_module name)
     endif()
   else()
     add_library(gt_${name} INTERFACE)
-    target_include_directories(gt_${name} INTERFACE ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
+    target_include_directories(gt_${name} INTERFACE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/include
+                                                    ${CMAKE_BINARY_DIR}/generated)
     target_link_libraries(gt_${name} INTERFACE ${M_DEPS})
   endif()
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${name}/*_test.cpp)

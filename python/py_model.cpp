@@ -257,7 +257,10 @@ void BindModel(py::module_& m) {
         r.classes = classes ? *classes : data.data.class_names;
         r.views = views;
         r.elevation = elevation;
-        r.split = SplitFrom(split);
+        const SplitOptions parts = SplitFrom(split);
+        r.split_train = parts.train;
+        r.split_validation = parts.validation;
+        r.split_test = parts.test;
         r.seed = seed;
         r.components = components;
         r.features = features;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "grasptune/model.h"
+#include "grasptune/train_settings.h"
 
 namespace grasptune::api {
 
@@ -55,25 +56,6 @@ DataSet Generate(const GenerateSettings& settings);
 DataSet ReadDataSet(const std::string& path);
 void WriteDataSet(const std::string& path, const DataSet& data);  // atomic
 
-// As `grasptune train`, option for option (and Python's grasptune.train).
-struct TrainSettings {
-  std::vector<std::string> classes{"PG", "WH"};
-  std::vector<double> views{0};
-  double elevation = 0;
-  int split_train = 5, split_validation = 5, split_test = 10;  // actions per class
-  std::uint64_t seed = 1;
-  int components = 30;
-  std::string features = "pca", preset = "best";
-  bool quick = false;  // one grid point per network
-  int threads = 0;
-  // Overrides of the preset; empty or negative: the preset's.
-  std::vector<int> mdn_hidden, mdn_kernels, mlp_hidden;  // the grids
-  std::string mdn_optimizer;                             // scg, rprop, adam
-  std::string mdn_select;                                // estimate, likelihood
-  std::string mdn_skip;                                  // shared, module, none
-  int mdn_iterations = -1, mlp_iterations = -1;          // > 0: iteration caps
-  int mdn_patience = -1, mlp_patience = -1;              // >= 0: early-stopping patience (0: off)
-};
 Model Train(const DataSet& data, const TrainSettings& settings);
 
 // One of the paper's experiments ("DA-TEST", "DV-TEST-1", "DV-TEST-2") over

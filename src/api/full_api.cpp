@@ -47,32 +47,7 @@ DataSet Wrap(Dataset data, std::string source) {
   return DataSet(std::move(impl));
 }
 
-BankSpec SpecFrom(const TrainSettings& s) {
-  TrainRequest r;
-  r.classes = s.classes;
-  r.views = s.views;
-  r.elevation = s.elevation;
-  r.split.train = s.split_train;
-  r.split.validation = s.split_validation;
-  r.split.test = s.split_test;
-  r.seed = s.seed;
-  r.components = s.components;
-  r.features = s.features;
-  r.preset = s.preset;
-  r.quick = s.quick;
-  r.threads = s.threads;
-  r.mdn_hidden = s.mdn_hidden;
-  r.mdn_kernels = s.mdn_kernels;
-  r.mlp_hidden = s.mlp_hidden;
-  r.mdn_optimizer = s.mdn_optimizer;
-  r.mdn_select = s.mdn_select;
-  r.mdn_skip = s.mdn_skip;
-  r.mdn_iterations = s.mdn_iterations;
-  r.mlp_iterations = s.mlp_iterations;
-  r.mdn_patience = s.mdn_patience;
-  r.mlp_patience = s.mlp_patience;
-  return ToBankSpec(r);
-}
+BankSpec SpecFrom(const TrainSettings& s) { return ToBankSpec(s); }
 
 std::vector<ExperimentGroup> Groups(const std::vector<GroupMetrics>& groups) {
   std::vector<ExperimentGroup> out;

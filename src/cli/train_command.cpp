@@ -37,7 +37,10 @@ void RunTrain(const TrainArgs& a) {
   r.classes = SplitList(a.classes);
   r.views = ParseRange(a.views, "--views");
   r.elevation = a.elevation;
-  r.split = ParseSplit(a.split, "--split");
+  const SplitOptions split = ParseSplit(a.split, "--split");
+  r.split_train = split.train;
+  r.split_validation = split.validation;
+  r.split_test = split.test;
   r.seed = a.seed;
   r.components = a.components;
   r.features = a.features;

@@ -18,7 +18,7 @@ BankSpec ToBankSpec(const TrainRequest& r, const OptionNamer& namer) {
   spec.classes = r.classes;
   spec.views = r.views;
   spec.elevation = r.elevation;
-  spec.split = r.split;
+  spec.split = SplitOptions{r.split_train, r.split_validation, r.split_test};
   spec.seed = r.seed;
   spec.components = r.components;
   spec.features = r.features;

@@ -9,28 +9,13 @@
 #include <vector>
 
 #include "experiments/bank_builder.h"
+#include "grasptune/train_settings.h"
 
 namespace grasptune {
 
-struct TrainRequest {
-  std::vector<std::string> classes{"PG", "WH"};
-  std::vector<double> views{0};  // module azimuths, degrees
-  double elevation = 0;
-  SplitOptions split;
-  uint64_t seed = 1;
-  int components = 30;
-  std::string features = "pca";
-  std::string preset = "best";  // "best", "paper", "paper-strict", "no-<departure>" or "paper+<departure>"
-  bool quick = false;           // one grid point per network (a smoke test)
-  int threads = 0;
-  // Overrides of the preset; empty or negative: the preset's.
-  std::vector<int> mdn_hidden, mdn_kernels, mlp_hidden;  // the grids
-  std::string mdn_optimizer;                             // scg, rprop, adam
-  std::string mdn_select;                                // estimate, likelihood
-  std::string mdn_skip;                                  // shared, module, none
-  int mdn_iterations = -1, mlp_iterations = -1;          // > 0: iteration caps
-  int mdn_patience = -1, mlp_patience = -1;              // >= 0: early-stopping patience (0: off)
-};
+// The fields are the public api::TrainSettings (include/grasptune/
+// train_settings.h), declared once.
+using TrainRequest = api::TrainSettings;
 
 // How a caller names its options in messages: "--mdn-select" on the command
 // line, "mdn_select" in Python (the default).
