@@ -60,4 +60,11 @@ BankCandidates ComputeCandidates(const ModuleBank& bank, const Eigen::MatrixXd& 
   return c;
 }
 
+int SmallestErrorModule(const BankCandidates& c, long i) {
+  int best = 0;
+  for (int j = 1; j < int(c.errors.cols()); ++j)
+    if (c.errors(i, j) < c.errors(i, best)) best = j;
+  return best;
+}
+
 }  // namespace grasptune

@@ -117,5 +117,8 @@ struct BankCandidates {
 };
 BankCandidates ComputeCandidates(const ModuleBank& bank, const Eigen::MatrixXd& x,
                                  MdnReadout readout = MdnReadout::kLargestPrior);
+// The module of frame i with the smallest error, the first one on a tie (the
+// paper's selection, as ModuleBank::Estimate makes it).
+int SmallestErrorModule(const BankCandidates& c, long i);
 
 }  // namespace grasptune

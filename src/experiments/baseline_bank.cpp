@@ -55,9 +55,7 @@ Eigen::MatrixXd Combine(const BankCandidates& c, double temperature, std::vector
   Eigen::MatrixXd out = Eigen::MatrixXd::Zero(n, kNumAngles);
   if (selected) selected->assign(size_t(n), 0);
   for (long i = 0; i < n; ++i) {
-    int best = 0;
-    for (int j = 1; j < m; ++j)
-      if (c.errors(i, j) < c.errors(i, best)) best = j;
+    const int best = SmallestErrorModule(c, i);
     if (selected) (*selected)[size_t(i)] = best;
     if (temperature <= 0) {
       out.row(i) = c.candidates[best].row(i);

@@ -54,9 +54,7 @@ class Blend : public Baseline {
     weight_sum_ = 0;
     frames_ = test.x.rows();
     for (long i = 0; i < test.x.rows(); ++i) {
-      int best = 0;
-      for (int j = 1; j < int(c.errors.cols()); ++j)
-        if (c.errors(i, j) < c.errors(i, best)) best = j;
+      const int best = SmallestErrorModule(c, i);
       out.selected[size_t(i)] = best;
       const int lo = neighbours_.lower[size_t(best)], hi = neighbours_.upper[size_t(best)];
       int other = lo;
@@ -101,9 +99,7 @@ class Peak : public Baseline {
     out.angles.resize(test.x.rows(), c.candidates.empty() ? 0 : c.candidates.front().cols());
     out.selected.assign(size_t(test.x.rows()), 0);
     for (long i = 0; i < test.x.rows(); ++i) {
-      int best = 0;
-      for (int j = 1; j < int(c.errors.cols()); ++j)
-        if (c.errors(i, j) < c.errors(i, best)) best = j;
+      const int best = SmallestErrorModule(c, i);
       out.selected[size_t(i)] = best;
       out.angles.row(i) = c.candidates[size_t(best)].row(i);
     }
