@@ -17,6 +17,7 @@ namespace grasptune {
 
 BankTrainOptions::BankTrainOptions() {
   normalization.enabled = true;
+  augmentation.enabled = true;
   // Measured on DA-TEST (about 300 training frames from only 5 actions per
   // module; own-module test RMS, mean of PG and WH): with NLL early stopping
   // the best validation point came after 1-6 SCG iterations, because the
@@ -67,6 +68,7 @@ bool BankTrainOptions::IsValid(std::string* error) const {
   if (!mdn.IsValid(&why)) return fail("MDN training: " + why);
   if (!mlp.IsValid(&why)) return fail("forward training: " + why);
   if (!normalization.IsValid(&why)) return fail(why);
+  if (!augmentation.IsValid(&why)) return fail(why);
   if (threads < 0) return fail("threads must be >= 0");
   return true;
 }
@@ -85,7 +87,7 @@ nlohmann::json BankTrainOptions::ToJson() const {
   return {{"mdn_hidden", mdn_hidden}, {"mdn_kernels", mdn_kernels}, {"mlp_hidden", mlp_hidden},
           {"mdn", train(mdn)},        {"mlp", train(mlp)},          {"seed", seed},
           {"select_mdn_by_estimate", select_mdn_by_estimate}, {"mdn_skip", SkipPathToString(mdn_skip)},
-          {"normalization", normalization.ToJson()}};
+          {"normalization", normalization.ToJson()}, {"augmentation", augmentation.ToJson()}};
 }
 
 std::string SkipPathToString(SkipPath p) {

@@ -16,6 +16,7 @@
 
 #include "bank/module.h"
 #include "features/frame_normalization.h"
+#include "features/photometric_augmentation.h"
 
 namespace grasptune {
 
@@ -57,6 +58,10 @@ struct BankTrainOptions {
   // features, in training and estimation (features/frame_normalization.h);
   // disabled: raw frames, as the paper.
   FrameNormalizationOptions normalization;  // enabled by the constructor
+  // Training and validation frames blurred, noised or brightened at random
+  // before the normalisation (features/photometric_augmentation.h); test
+  // frames never are. Disabled: frames as rendered, as the paper.
+  PhotometricAugmentation augmentation;  // enabled by the constructor
   uint64_t seed = 1;
   int threads = 0;  // 0: OpenMP's default
   BankTrainOptions();

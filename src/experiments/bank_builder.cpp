@@ -104,13 +104,15 @@ Eigen::MatrixXd AnglesOf(const Dataset& data, const std::vector<size_t>& rows) {
   return t;
 }
 
-// The frames a bank's extractor sees: the data set's, or their normalised
-// copies (only the rows that training reads).
+// The frames a bank's extractor sees: the data set's, or their augmented
+// and normalised copies (only the rows that training reads).
 class FrameSource {
  public:
-  FrameSource(const Dataset& data, const FrameNormalizer& fn, std::vector<size_t> rows, int threads)
+  FrameSource(const Dataset& data, const FrameNormalizer& fn, const PhotometricAugmentation& augmentation,
+              uint64_t seed, std::vector<size_t> rows, std::vector<size_t> augment_rows, int threads)
       : data_(data), pixels_(data.pixels_per_image()) {
-    if (!fn.enabled()) return;
+    std::sort(augment_rows.begin(), augment_rows.end());
+    if (!fn.enabled() && !augmentation.enabled) return;
     std::sort(rows.begin(), rows.end());
     rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
     rows_ = std::move(rows);
@@ -119,9 +121,20 @@ class FrameSource {
     const long blocks = long((rows_.size() + 63) / 64);
     ParallelFor(blocks, threads, [&](long b) {
       const size_t r0 = size_t(b) * 64, n = std::min<size_t>(64, rows_.size() - r0);
-      for (size_t r = r0; r < r0 + n; ++r)
-        fn.Normalize(raw.data() + r * pixels_, data.width, data.height, normalized_.data() + r * pixels_,
-                     fmt::format("frame {} of the data set", rows_[r]));
+      std::vector<uint8_t> augmented(augmentation.enabled ? pixels_ : 0);
+      for (size_t r = r0; r < r0 + n; ++r) {
+        const uint8_t* frame = raw.data() + r * pixels_;
+        uint8_t* to = normalized_.data() + r * pixels_;
+        if (augmentation.enabled && std::binary_search(augment_rows.begin(), augment_rows.end(), rows_[r])) {
+          AugmentFrame(augmentation, seed, rows_[r], frame, fn.enabled() ? augmented.data() : to, data.width,
+                       data.height);
+          frame = augmented.data();
+        }
+        if (fn.enabled())
+          fn.Normalize(frame, data.width, data.height, to, fmt::format("frame {} of the data set", rows_[r]));
+        else if (frame != augmented.data())
+          std::copy_n(frame, pixels_, to);
+      }
     });
   }
   const uint8_t* image(size_t row) const {
@@ -190,7 +203,9 @@ PreparedFeatures PrepareFeatures(const Dataset& data, const std::string& source,
   }
   std::vector<size_t> all_rows = fe_rows;
   for (const auto& p : parts) all_rows.insert(all_rows.end(), p.val.begin(), p.val.end());
-  const FrameSource frames(data, out.normalizer, std::move(all_rows), spec.train.threads);
+  out.augmented = spec.train.augmentation.enabled;
+  const FrameSource frames(data, out.normalizer, spec.train.augmentation, DeriveSeed(spec.seed, "augmentation"),
+                           all_rows, all_rows, spec.train.threads);
 
   // FE: fitted on the training images of every module, pixels scaled to [0, 1].
   std::shared_ptr<FeatureExtractor> fe =
@@ -256,6 +271,9 @@ ModuleBank TrainBank(const Dataset& data, const std::string& source, const BankS
   if (prepared.normalizer.enabled() != train.normalization.enabled)
     Fail("train: the prepared features were {}normalised, the training options say otherwise",
          prepared.normalizer.enabled() ? "" : "not ");
+  if (prepared.augmented != train.augmentation.enabled)
+    Fail("train: the prepared features were {}augmented, the training options say otherwise",
+         prepared.augmented ? "" : "not ");
   ModuleBank bank(CloneFeatureExtractor(*prepared.extractor), std::move(modules), std::move(info), prepared.normalizer);
   if (summary) {
     summary->fe_images = prepared.fe_images;

@@ -55,6 +55,7 @@ struct PreparedFeatures {
   // Fitted on the training frames when spec.train.normalization is enabled;
   // every frame went through it before the extractor.
   FrameNormalizer normalizer;
+  bool augmented = false;  // spec.train.augmentation was enabled: training frames went through it first
   std::vector<ModuleData> modules;  // per (class, view) of the spec, classes outer
   std::vector<std::vector<size_t>> train_rows, validation_rows;  // data set rows of each module's frames
   int fe_images = 0;

@@ -48,6 +48,11 @@ const std::vector<PaperDeparture>& PaperDepartures() {
        "hand's largest bright region against the border's background level gives the centre and scale "
        "(resampled bilinearly) and its gray levels are matched by rank onto canonical quantiles",
        "raw frames", [](BankTrainOptions& o) { o.normalization.enabled = false; }},
+      {"photometric-augmentation",
+       "training and validation frames changed at random before the normalisation, each drawn per frame from the "
+       "seed: half blurred (Gaussian, sigma 0.3-1.0 px), half given sensor noise (sd 0-8 gray levels), a third "
+       "brightened (gain 1-1.25, clipped at 255)",
+       "the frames as rendered", [](BankTrainOptions& o) { o.augmentation.enabled = false; }},
   };
   return list;
 }

@@ -174,14 +174,17 @@ std::vector<MethodRun> RunRepeat(const ExperimentFrames& frames, const std::stri
   std::map<std::string, ModuleBank> banks;
   std::map<std::string, double> bank_seconds;
   std::map<std::string, std::vector<std::string>> bank_reports;
-  std::optional<PreparedFeatures> raw_prep;  // for presets that train on raw frames, when `best` normalises
+  // Features for presets whose frames differ from `best`'s (raw frames, or
+  // not augmented), keyed by (normalised, augmented).
+  std::map<std::pair<bool, bool>, PreparedFeatures> other_prep;
   for (const auto& p : presets) {
     BankSpec bp = b;
     bp.train = options.TrainOptions(p);
     BuildSummary s;
-    const bool other = bp.train.normalization.enabled != b.train.normalization.enabled;
-    if (other && !raw_prep) raw_prep = PrepareFeatures(data, source, bp);
-    banks.emplace(p, TrainBank(data, source, bp, other ? *raw_prep : prep, &s));
+    const std::pair<bool, bool> frames{bp.train.normalization.enabled, bp.train.augmentation.enabled};
+    const bool other = frames != std::pair{b.train.normalization.enabled, b.train.augmentation.enabled};
+    if (other && !other_prep.count(frames)) other_prep.emplace(frames, PrepareFeatures(data, source, bp));
+    banks.emplace(p, TrainBank(data, source, bp, other ? other_prep.at(frames) : prep, &s));
     bank_seconds[p] = s.seconds;
     bank_reports[p] = s.train.module_reports;
     say(fmt::format("action-tuned bank ({}) trained in {:.1f} s", p, s.seconds));

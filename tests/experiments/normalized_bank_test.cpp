@@ -51,6 +51,10 @@ TEST(NormalizedBank, PresetBestNormalisesAndThePaperDoesNot) {
   EXPECT_TRUE(BankPreset("best").normalization.enabled);
   EXPECT_FALSE(BankPreset("paper").normalization.enabled);
   EXPECT_FALSE(BankPreset("no-frame-normalisation").normalization.enabled);
+  EXPECT_TRUE(BankPreset("best").augmentation.enabled);
+  EXPECT_FALSE(BankPreset("paper").augmentation.enabled);
+  EXPECT_FALSE(BankPreset("no-photometric-augmentation").augmentation.enabled);
+  EXPECT_TRUE(BankPreset("no-photometric-augmentation").normalization.enabled);
   EXPECT_TRUE(Shared().bank.normalizer().enabled());
   EXPECT_EQ(Shared().bank.normalizer().width(), 24);
   EXPECT_EQ(Shared().bank.normalizer().height(), 33);

@@ -1,0 +1,133 @@
+// Photometric augmentation of training frames: disabled it copies; the same
+// (seed, row) gives the same bytes and other rows other draws; a blur keeps
+// the frame's total level and lowers its detail, a gain only brightens, noise
+// keeps the mean; bad options are refused by name.
+#include "features/photometric_augmentation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <vector>
+
+namespace grasptune {
+namespace augmentation_test {
+
+constexpr int kW = 40, kH = 50;
+
+// A bright disc with a gradient on black (pixels away from the border).
+std::vector<uint8_t> Frame() {
+  std::vector<uint8_t> f(size_t(kW) * kH, 0);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const double dx = x - 20, dy = y - 25;
+      if (dx * dx + dy * dy < 12 * 12) f[size_t(y) * kW + x] = uint8_t(120 + 4 * x);
+    }
+  return f;
+}
+
+double Sum(const std::vector<uint8_t>& f) {
+  double s = 0;
+  for (uint8_t v : f) s += v;
+  return s;
+}
+
+// Sum of squared differences of horizontal neighbours: the frame's detail.
+double Detail(const std::vector<uint8_t>& f) {
+  double s = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 1; x < kW; ++x) {
+      const double d = double(f[size_t(y) * kW + x]) - f[size_t(y) * kW + x - 1];
+      s += d * d;
+    }
+  return s;
+}
+
+PhotometricAugmentation Only(double blur, double noise, double gain) {
+  PhotometricAugmentation o;
+  o.enabled = true;
+  o.blur_fraction = blur;
+  o.noise_fraction = noise;
+  o.gain_fraction = gain;
+  return o;
+}
+
+std::vector<uint8_t> Augmented(const PhotometricAugmentation& o, uint64_t seed, uint64_t row) {
+  const std::vector<uint8_t> in = Frame();
+  std::vector<uint8_t> out(in.size());
+  AugmentFrame(o, seed, row, in.data(), out.data(), kW, kH);
+  return out;
+}
+
+TEST(PhotometricAugmentation, DisabledCopiesTheFrame) {
+  EXPECT_EQ(Augmented(PhotometricAugmentation{}, 1, 0), Frame());
+  EXPECT_EQ(Augmented(Only(0, 0, 0), 1, 0), Frame());  // enabled, nothing drawn
+}
+
+TEST(PhotometricAugmentation, SameSeedAndRowSameBytesOtherRowsOtherDraws) {
+  const PhotometricAugmentation o = Only(1, 1, 1);
+  EXPECT_EQ(Augmented(o, 7, 3), Augmented(o, 7, 3));
+  EXPECT_NE(Augmented(o, 7, 3), Augmented(o, 7, 4));
+  EXPECT_NE(Augmented(o, 7, 3), Augmented(o, 8, 3));
+  // In place equals out of place.
+  std::vector<uint8_t> f = Frame();
+  AugmentFrame(o, 7, 3, f.data(), f.data(), kW, kH);
+  EXPECT_EQ(f, Augmented(o, 7, 3));
+}
+
+TEST(PhotometricAugmentation, BlurKeepsTheLevelAndLowersTheDetail) {
+  const std::vector<uint8_t> in = Frame();
+  for (uint64_t row = 0; row < 5; ++row) {
+    const std::vector<uint8_t> out = Augmented(Only(1, 0, 0), 1, row);
+    EXPECT_NEAR(Sum(out), Sum(in), 0.01 * Sum(in)) << "row " << row;
+    EXPECT_LT(Detail(out), 0.95 * Detail(in)) << "row " << row;
+  }
+}
+
+TEST(PhotometricAugmentation, GainOnlyBrightensWithinItsBound) {
+  const std::vector<uint8_t> in = Frame();
+  bool brighter = false;
+  for (uint64_t row = 0; row < 5; ++row) {
+    const std::vector<uint8_t> out = Augmented(Only(0, 0, 1), 1, row);
+    for (size_t i = 0; i < in.size(); ++i) {
+      ASSERT_GE(out[i], in[i]);
+      ASSERT_LE(out[i], std::min(255L, std::lround(in[i] * 1.25)));
+      brighter = brighter || out[i] > in[i];
+    }
+  }
+  EXPECT_TRUE(brighter);
+}
+
+TEST(PhotometricAugmentation, NoiseKeepsTheMeanOfTheHand) {
+  const std::vector<uint8_t> in = Frame();
+  double moved = 0;
+  for (uint64_t row = 0; row < 5; ++row) {
+    const std::vector<uint8_t> out = Augmented(Only(0, 1, 0), 1, row);
+    double d = 0, dd = 0;
+    int n = 0;
+    for (size_t i = 0; i < in.size(); ++i)
+      if (in[i] > 20 && in[i] < 235) d += out[i] - in[i], dd += std::abs(out[i] - in[i]), ++n;
+    EXPECT_NEAR(d / n, 0.0, 1.0) << "row " << row;
+    moved += dd;
+  }
+  EXPECT_GT(moved, 0);
+}
+
+TEST(PhotometricAugmentation, BadOptionsAreRefusedByName) {
+  std::string why;
+  PhotometricAugmentation o = Only(1.5, 0, 0);
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("fraction"), std::string::npos);
+  o = Only(1, 0, 0);
+  o.blur_sigma_max = 0.1;  // below the minimum
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("blur"), std::string::npos);
+  o = Only(0, 0, 1);
+  o.gain_max = 0.5;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("gain"), std::string::npos);
+  EXPECT_TRUE(Only(1, 1, 1).IsValid(&why));
+}
+
+}  // namespace augmentation_test
+}  // namespace grasptune
