@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <system_error>
 
@@ -28,22 +29,43 @@ mode_t CurrentUmask() {
   return 022;
 }
 
+// Six letters or digits for a temporary's name (what mkstemp would draw).
+std::string RandomSuffix() {
+  static const char kChars[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
+  thread_local std::mt19937_64 rng(std::random_device{}() ^ (uint64_t(::getpid()) << 32));
+  std::string s(6, 'X');
+  for (char& c : s) c = kChars[rng() % (sizeof kChars - 1)];
+  return s;
+}
+
 }  // namespace
 
 AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
-  std::string name = target_.string() + ".tmp-XXXXXX";
-  fd_ = ::mkostemp(name.data(), O_CLOEXEC);
-  if (fd_ < 0)
-    Fail("cannot write {}: cannot create a temporary file beside it: {}", target_.string(), std::strerror(errno));
+  // The name is registered with the interrupt handler before the file is
+  // created (O_EXCL: only a name nobody holds), so that a signal at any
+  // moment finds every temporary that exists; unlinking a name not yet
+  // created is harmless.
+  std::string name;
+  for (int attempt = 0;; ++attempt) {
+    name = target_.string() + ".tmp-" + RandomSuffix();
+    interrupt_slot_ = RegisterTemporary(name);
+    fd_ = ::open(name.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+    if (fd_ >= 0) break;
+    const int err = errno;
+    UnregisterTemporary(interrupt_slot_);
+    interrupt_slot_ = -1;
+    if (err != EEXIST || attempt >= 100)
+      Fail("cannot write {}: cannot create a temporary file beside it: {}", target_.string(), std::strerror(err));
+  }
   temp_ = name;
   // mkstemp makes the file 0600; an output gets what open(2) would give it.
   if (::fchmod(fd_, 0666 & ~CurrentUmask()) != 0) {
     const int err = errno;
     ::close(fd_);
     ::unlink(name.c_str());
+    UnregisterTemporary(interrupt_slot_);
     Fail("cannot write {}: cannot set the permissions of {}: {}", target_.string(), name, std::strerror(err));
   }
-  interrupt_slot_ = RegisterTemporary(temp_);
 }
 
 AtomicFile::~AtomicFile() {
