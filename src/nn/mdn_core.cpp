@@ -32,7 +32,12 @@ double MdnOutputLoss(const MdnShape& s, const Eigen::MatrixXd& y, const Eigen::R
                      Eigen::MatrixXd* dy) {
   const int k = s.kernels, dof = s.outputs;
   const Eigen::Index n = y.cols();
-  thread_local MdnScratch w;
+  // Two sets: the blocks of a blocked loss alternate between two sizes.
+  thread_local MdnScratch scratch[2];
+  thread_local Eigen::Index scratch_n[2] = {-1, -1};
+  const int slot = scratch_n[0] == n || scratch_n[0] < 0 ? 0 : 1;
+  scratch_n[slot] = n;
+  MdnScratch& w = scratch[slot];
   // Softmax in log form: log c = logits - logsumexp(logits).
   w.amax = y.topRows(k).array().colwise().maxCoeff();
   w.shifted = y.topRows(k).array().rowwise() - w.amax;

@@ -15,8 +15,10 @@ double Nll(const MdnSizes& m, int num_parameters, const Eigen::VectorXd& w, cons
   const MdnShape shape{m.kernels, m.outputs, m.sigma_floor};
   return BlockedLoss(x.cols(), g, [&](Eigen::Index begin, Eigen::Index count, Eigen::VectorXd* block_g) {
     SingleThreadedEigen single_threaded;
-    thread_local MlpActivations act;
-    thread_local Eigen::MatrixXd dy;
+    thread_local MlpActivations acts[2];
+    thread_local Eigen::MatrixXd dys[2];
+    MlpActivations& act = acts[BlockScratchSlot(count)];
+    Eigen::MatrixXd& dy = dys[BlockScratchSlot(count)];
     const auto xb = x.middleCols(begin, count);
     const auto tb = t.middleCols(begin, count);
     MdnForward(m.inputs, m.hidden, shape, w.data(), xb, &act);

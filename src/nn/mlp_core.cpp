@@ -55,7 +55,7 @@ void MlpForward(const std::vector<int>& sizes, const double* w, const Eigen::Ref
 }
 
 void MlpBackward(const std::vector<int>& sizes, const double* w, const Eigen::Ref<const Eigen::MatrixXd>& x,
-                 const MlpActivations& act, Eigen::MatrixXd& d_output, Eigen::VectorXd* grad) {
+                 const MlpActivations& act, const Eigen::MatrixXd& d_output, Eigen::VectorXd* grad) {
   const int layers = int(sizes.size()) - 1;
   grad->resize(MlpParameterCount(sizes));
   std::vector<int> offset(layers);
@@ -64,24 +64,28 @@ void MlpBackward(const std::vector<int>& sizes, const double* w, const Eigen::Re
     off += sizes[l + 1] * (sizes[l] + 1);
   }
   // Thread-local scratch: repeated evaluations reuse the same memory instead
-  // of growing and trimming the heap on every call.
-  thread_local Eigen::MatrixXd delta, below;
-  delta.swap(d_output);
+  // of growing and trimming the heap on every call. The output layer's delta
+  // is d_output itself, read in place: swapping it with the scratch (as
+  // before) handed the caller a buffer of another size on every call, which
+  // both then reallocated.
+  thread_local Eigen::MatrixXd scratch, below;
+  const Eigen::MatrixXd* delta = &d_output;
   for (int l = layers - 1; l >= 0; --l) {
     const int in = sizes[l], out = sizes[l + 1];
     Map gW(grad->data() + offset[l], out, in);
     Eigen::Map<Eigen::VectorXd> gb(grad->data() + offset[l] + out * in, out);
     if (l == 0) {
-      gW.noalias() = delta * x.transpose();
+      gW.noalias() = *delta * x.transpose();
     } else {
-      gW.noalias() = delta * act.hidden[l - 1].transpose();
+      gW.noalias() = *delta * act.hidden[l - 1].transpose();
     }
-    gb = delta.rowwise().sum();
+    gb = delta->rowwise().sum();
     if (l > 0) {
       ConstMap W(w + offset[l], out, in);
-      below.noalias() = W.transpose() * delta;
+      below.noalias() = W.transpose() * *delta;
       // tanh' = 1 - tanh^2
-      delta = below.array() * (1.0 - act.hidden[l - 1].array().square());
+      scratch = below.array() * (1.0 - act.hidden[l - 1].array().square());
+      delta = &scratch;
     }
   }
 }

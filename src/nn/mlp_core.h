@@ -26,10 +26,10 @@ void TanhInPlace(Eigen::MatrixXd& a);
 // x: in x N (standardised). Fills act.
 void MlpForward(const std::vector<int>& sizes, const double* w, const Eigen::Ref<const Eigen::MatrixXd>& x,
                 MlpActivations* act);
-// Back-propagates dE/d(output) (out x N, overwritten) to the parameter
-// gradient (resized and overwritten).
+// Back-propagates dE/d(output) (out x N) to the parameter gradient (resized
+// and overwritten).
 void MlpBackward(const std::vector<int>& sizes, const double* w, const Eigen::Ref<const Eigen::MatrixXd>& x,
-                 const MlpActivations& act, Eigen::MatrixXd& d_output, Eigen::VectorXd* grad);
+                 const MlpActivations& act, const Eigen::MatrixXd& d_output, Eigen::VectorXd* grad);
 // Scaled-uniform initial weights for tanh units: each unit's summed input has
 // about unit variance for standardised inputs.
 void MlpInitWeights(const std::vector<int>& sizes, double* w, std::mt19937_64& rng);

@@ -15,8 +15,10 @@ double SumOfSquares(const std::vector<int>& sizes, const Eigen::VectorXd& w, con
   GT_CHECK(w.size() == MlpParameterCount(sizes));
   return BlockedLoss(x.cols(), g, [&](Eigen::Index begin, Eigen::Index count, Eigen::VectorXd* block_g) {
     SingleThreadedEigen single_threaded;
-    thread_local MlpActivations act;
-    thread_local Eigen::MatrixXd residual;
+    thread_local MlpActivations acts[2];
+    thread_local Eigen::MatrixXd residuals[2];
+    MlpActivations& act = acts[BlockScratchSlot(count)];
+    Eigen::MatrixXd& residual = residuals[BlockScratchSlot(count)];
     const auto xb = x.middleCols(begin, count);
     MlpForward(sizes, w.data(), xb, &act);
     residual = act.output - t.middleCols(begin, count);

@@ -19,7 +19,7 @@ TrainingSummary ScgOptimizer::Optimize(const DifferentiableFunction& f, Eigen::V
                                        const OptimizerOptions& options) const {
   TrainingMonitor monitor(name(), f, validation, options, w);
   const Eigen::Index n = w.size();
-  Eigen::VectorXd g(n), g_old(n), g_plus(n), g_new(n), w_new(n);
+  Eigen::VectorXd g(n), g_old(n), g_plus(n), g_new(n), w_new(n), w_plus(n);
   double f_old = f.EvaluateWithGradient(w, &g);
   double f_now = f_old;
   if (!std::isfinite(f_old) || !g.allFinite()) {  // nothing to descend from
@@ -43,7 +43,8 @@ TrainingSummary ScgOptimizer::Optimize(const DifferentiableFunction& f, Eigen::V
         break;
       }
       const double sigma = kSigma0 / std::sqrt(kappa);
-      f.EvaluateWithGradient(w + sigma * d, &g_plus);
+      w_plus = w + sigma * d;
+      f.EvaluateWithGradient(w_plus, &g_plus);
       if (!g_plus.allFinite()) {  // the curvature along d cannot be measured
         monitor.NumericalFailure(it);
         break;
