@@ -252,6 +252,12 @@ std::vector<Module> TrainModules(const std::vector<ModuleData>& data, const Bank
   // simple; the result does not depend on it either way.
   // A job's exception leaves through ParallelFor, its type and message intact.
   ParallelFor(long(jobs.size()), options.threads, [&](long j) {
+    // A job runs on one thread: inside the team every product and blocked
+    // loss of it already does; with one thread the jobs run on the caller,
+    // outside a team, where each network evaluation would otherwise start a
+    // team of every core. Only the jobs: the skip paths' products above
+    // still take every core, and a thread count there moves their bytes.
+    const OmpThreadLimit one_thread(1);
     results[j] = RunJob(jobs[j], data[jobs[j].module], residuals[jobs[j].module], options);
     std::lock_guard<std::mutex> lock(mu);
     ++done;

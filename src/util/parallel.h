@@ -18,6 +18,29 @@ namespace grasptune {
 // then skipped, and after the loop it is rethrown as it was thrown (type and
 // message intact). With one thread or one index the loop runs on the calling
 // thread without starting a team.
+// For its scope, the calling thread's OpenMP limit (omp_get_max_threads) is
+// `threads` when it is positive (0 or less: left as it is). The loops inside
+// that ask omp_get_max_threads for their count (the networks' blocked losses,
+// the PCA, ParallelFor with 0 threads), on this thread or in the teams it
+// starts, then run on at most that many threads: without it, a run asked for
+// one thread still started a team of every core for each network evaluation.
+// The limit is per thread, so no other thread is affected.
+class OmpThreadLimit {
+ public:
+  explicit OmpThreadLimit(int threads) : saved_(omp_get_max_threads()), set_(threads > 0 && threads != saved_) {
+    if (set_) omp_set_num_threads(threads);
+  }
+  ~OmpThreadLimit() {
+    if (set_) omp_set_num_threads(saved_);
+  }
+  OmpThreadLimit(const OmpThreadLimit&) = delete;
+  OmpThreadLimit& operator=(const OmpThreadLimit&) = delete;
+
+ private:
+  int saved_;
+  bool set_;
+};
+
 template <typename Body>
 void ParallelFor(long n, int threads, const Body& body) {
   if (n <= 0) return;
