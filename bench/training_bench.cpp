@@ -1,8 +1,8 @@
 // The training stages of `grasptune reproduce`, each on a small real split:
 // precision grips from three views (-20, 0, 20), 11 actions of 60 frames, 5
 // actions for training and 5 for validation per module (300 + 300 frames per
-// module, as in the `paper` data set). The data set is generated once per
-// process (about 0.3 s, not timed).
+// module, as in the `paper` data set). The data set and its features are
+// made once per process and not timed.
 #include <benchmark/benchmark.h>
 
 #include "bank/bank_training.h"
