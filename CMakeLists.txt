@@ -186,6 +186,16 @@ endif()
 # random draws, src/grasp/placement.cpp, not rounding.)
 add_compile_options(-ffp-contract=off)
 
+# Eigen's matrix products the same on every machine and thread count: Eigen
+# splits a large product among OpenMP's threads (by omp_get_max_threads(),
+# so the bytes followed OMP_NUM_THREADS and the machine's cores, not
+# --threads) and blocks it by the cache sizes it reads with CPUID (so the
+# bytes could follow the CPU; the same seed gave other MDNs on a Zen 4 than
+# on a Zen 5). Every product now runs on its caller's thread (our own loops
+# share the work in fixed blocks) and is blocked for fixed cache sizes.
+add_compile_definitions(EIGEN_DONT_PARALLELIZE EIGEN_NO_CPUID EIGEN_DEFAULT_L1_CACHE_SIZE=32768
+                        EIGEN_DEFAULT_L2_CACHE_SIZE=1048576 EIGEN_DEFAULT_L3_CACHE_SIZE=33554432)
+
 # The int16 projection kernels: one file per instruction set, each built for
 # just that set and chosen at run time (src/features/projection_kernel_choice.h).
 # The 256-bit ones are kept free of AVX-512 even in a native build.
