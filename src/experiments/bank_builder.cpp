@@ -109,9 +109,8 @@ Eigen::MatrixXd AnglesOf(const Dataset& data, const std::vector<size_t>& rows) {
 class FrameSource {
  public:
   FrameSource(const Dataset& data, const FrameNormalizer& fn, const PhotometricAugmentation& augmentation,
-              uint64_t seed, std::vector<size_t> rows, std::vector<size_t> augment_rows, int threads)
+              uint64_t seed, std::vector<size_t> rows, int threads)
       : data_(data), pixels_(data.pixels_per_image()) {
-    std::sort(augment_rows.begin(), augment_rows.end());
     if (!fn.enabled() && !augmentation.enabled) return;
     std::sort(rows.begin(), rows.end());
     rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
@@ -125,15 +124,15 @@ class FrameSource {
       for (size_t r = r0; r < r0 + n; ++r) {
         const uint8_t* frame = raw.data() + r * pixels_;
         uint8_t* to = normalized_.data() + r * pixels_;
-        if (augmentation.enabled && std::binary_search(augment_rows.begin(), augment_rows.end(), rows_[r])) {
-          AugmentFrame(augmentation, seed, rows_[r], frame, fn.enabled() ? augmented.data() : to, data.width,
-                       data.height);
+        if (!fn.enabled()) {  // augmented only (the early return above rules out neither)
+          AugmentFrame(augmentation, seed, rows_[r], frame, to, data.width, data.height);
+          continue;
+        }
+        if (augmentation.enabled) {
+          AugmentFrame(augmentation, seed, rows_[r], frame, augmented.data(), data.width, data.height);
           frame = augmented.data();
         }
-        if (fn.enabled())
-          fn.Normalize(frame, data.width, data.height, to, fmt::format("frame {} of the data set", rows_[r]));
-        else if (frame != augmented.data())
-          std::copy_n(frame, pixels_, to);
+        fn.Normalize(frame, data.width, data.height, to, fmt::format("frame {} of the data set", rows_[r]));
       }
     });
   }
@@ -205,7 +204,7 @@ PreparedFeatures PrepareFeatures(const Dataset& data, const std::string& source,
   for (const auto& p : parts) all_rows.insert(all_rows.end(), p.val.begin(), p.val.end());
   out.augmented = spec.train.augmentation.enabled;
   const FrameSource frames(data, out.normalizer, spec.train.augmentation, DeriveSeed(spec.seed, "augmentation"),
-                           all_rows, all_rows, spec.train.threads);
+                           std::move(all_rows), spec.train.threads);
 
   // FE: fitted on the training images of every module, pixels scaled to [0, 1].
   std::shared_ptr<FeatureExtractor> fe =

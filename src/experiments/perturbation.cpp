@@ -8,12 +8,11 @@
 
 #include "bank/seeds.h"
 #include "nn/random.h"
+#include "util/image.h"
 #include "util/parallel.h"
 
 namespace grasptune {
 namespace {
-
-uint8_t Level(double v) { return uint8_t(std::clamp(std::lround(v), 0L, 255L)); }
 
 // Bilinear resampling: out(x, y) = in(map(x, y)), black outside.
 template <typename Map>
@@ -29,7 +28,7 @@ void Resample(uint8_t* img, int w, int h, const Map& map) {
       sx -= 0.5, sy -= 0.5;
       const double fx = std::floor(sx), fy = std::floor(sy), tx = sx - fx, ty = sy - fy;
       const int ix = int(fx), iy = int(fy);
-      img[size_t(y) * w + x] = Level((1 - ty) * ((1 - tx) * at(ix, iy) + tx * at(ix + 1, iy)) +
+      img[size_t(y) * w + x] = GrayLevel((1 - ty) * ((1 - tx) * at(ix, iy) + tx * at(ix + 1, iy)) +
                                      ty * ((1 - tx) * at(ix, iy + 1) + tx * at(ix + 1, iy + 1)));
     }
 }
@@ -52,18 +51,18 @@ void PerturbOne(const Perturbation& p, uint8_t* img, int w, int h, uint64_t seed
       break;
     }
     case Perturbation::Kind::kGain:
-      for (size_t i = 0; i < pixels; ++i) img[i] = Level(img[i] * a);
+      for (size_t i = 0; i < pixels; ++i) img[i] = GrayLevel(img[i] * a);
       break;
     case Perturbation::Kind::kGamma:
-      for (size_t i = 0; i < pixels; ++i) img[i] = Level(255.0 * std::pow(img[i] / 255.0, a));
+      for (size_t i = 0; i < pixels; ++i) img[i] = GrayLevel(255.0 * std::pow(img[i] / 255.0, a));
       break;
     case Perturbation::Kind::kBackground:
       for (size_t i = 0; i < pixels; ++i)
-        if (img[i] == 0) img[i] = Level(a);
+        if (img[i] == 0) img[i] = GrayLevel(a);
       break;
     case Perturbation::Kind::kNoise: {
       std::mt19937_64 rng(DeriveSeed(seed, fmt::format("{}:{}", p.name, index)));
-      for (size_t i = 0; i < pixels; ++i) img[i] = Level(img[i] + a * Normal(rng));
+      for (size_t i = 0; i < pixels; ++i) img[i] = GrayLevel(img[i] + a * Normal(rng));
       break;
     }
     case Perturbation::Kind::kBlur: {
@@ -74,7 +73,7 @@ void PerturbOne(const Perturbation& p, uint8_t* img, int w, int h, uint64_t seed
           for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx)
               s += src[size_t(std::clamp(y + dy, 0, h - 1)) * w + size_t(std::clamp(x + dx, 0, w - 1))];
-          img[size_t(y) * w + x] = Level(s / 9.0);
+          img[size_t(y) * w + x] = GrayLevel(s / 9.0);
         }
       break;
     }

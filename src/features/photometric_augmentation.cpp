@@ -6,11 +6,10 @@
 #include <vector>
 
 #include "nn/random.h"
+#include "util/image.h"
 
 namespace grasptune {
 namespace {
-
-uint8_t Level(double v) { return uint8_t(std::clamp(std::lround(v), 0L, 255L)); }
 
 // Separable Gaussian blur, the frame's edge pixels repeated outside it.
 void GaussianBlur(std::vector<double>& img, int w, int h, double sigma) {
@@ -82,10 +81,10 @@ void AugmentFrame(const PhotometricAugmentation& o, uint64_t seed, uint64_t row,
   std::vector<double> img(in, in + pixels);
   if (blur) GaussianBlur(img, width, height, sigma);
   if (blur || noise || gain)  // the camera's levels are integers before noise and gain
-    for (double& v : img) v = Level(v);
+    for (double& v : img) v = GrayLevel(v);
   if (noise)
-    for (double& v : img) v = Level(v + sd * Normal(rng));
-  for (size_t i = 0; i < pixels; ++i) out[i] = Level(gain ? img[i] * g : img[i]);
+    for (double& v : img) v = GrayLevel(v + sd * Normal(rng));
+  for (size_t i = 0; i < pixels; ++i) out[i] = GrayLevel(gain ? img[i] * g : img[i]);
 }
 
 }  // namespace grasptune

@@ -1,10 +1,15 @@
 #pragma once
 // 8-bit gray (or RGB) raster, row-major, and PNG input/output.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <vector>
 
 namespace grasptune {
+
+// A computed gray level, rounded to the nearest and clamped to 0..255.
+inline uint8_t GrayLevel(double v) { return uint8_t(std::clamp(std::lround(v), 0L, 255L)); }
 
 struct GrayImage {
   int width = 0, height = 0;
