@@ -242,7 +242,7 @@ function(grasptune_module name)
   if(srcs)
     add_library(gt_${name} STATIC ${srcs})
     # include/: the public headers of plain option structs the libraries share
-    # with the API (grasptune/train_settings.h).
+    # with the API (grasptune/train_settings.h, grasptune/reproduce_settings.h).
     target_include_directories(gt_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/include
                                                  ${CMAKE_BINARY_DIR}/generated)
     target_link_libraries(gt_${name} PUBLIC ${M_DEPS} PRIVATE grasptune_warnings)

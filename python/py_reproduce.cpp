@@ -32,14 +32,14 @@ void BindReproduce(py::module_& m) {
          const std::string& features, std::optional<std::string> hand, std::optional<std::string> grasp_table,
          const std::string& scatter, int threads, bool quick, bool fresh, bool robust, py::object progress) {
         ReproduceOptions o;
-        o.out = out;
-        o.cache = cache;
+        o.out = out.string();
+        o.cache = cache.string();
         if (datasets) o.datasets = *datasets;
         if (methods) o.methods = *methods;
         o.presets = presets;
         if (experiments) o.experiments = *experiments;
         if (views) o.views = *views;
-        std::tie(o.split.train, o.split.validation, o.split.test) = split;
+        std::tie(o.split_train, o.split_validation, o.split_test) = split;
         o.seed = seed;
         o.repeats = repeats;
         o.actions = actions;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "grasptune/model.h"
+#include "grasptune/reproduce_settings.h"
 #include "grasptune/train_settings.h"
 
 namespace grasptune::api {
@@ -96,18 +97,7 @@ EvaluationReport Evaluate(const Model& model, const DataSet& data, const Evaluat
 // the paper's experiments repeated over action splits with every method;
 // writes results.json, the predictions CSVs, report.md and its pictures into
 // `out` exactly as the command does.
-struct ReproduceSettings {
-  std::string out = "out", cache = "cache", hand;
-  std::vector<std::string> datasets, methods;  // empty: all
-  std::vector<std::string> presets{"best", "paper"};
-  std::vector<std::string> experiments;  // empty: all that the views allow
-  std::vector<double> views;             // empty: the data sets'
-  int split_train = 5, split_validation = 5, split_test = 10;
-  std::uint64_t seed = 1;
-  int repeats = 5, actions = 0, frames = 0, components = 30, threads = 0;
-  std::string features = "pca", grasp_table, scatter = "synergy";
-  bool quick = false, fresh = false, robust = true;
-};
+// The options: ReproduceSettings (grasptune/reproduce_settings.h).
 struct ReproduceReport {
   double seconds = 0;
   long runs_reused = 0, runs_computed = 0;

@@ -136,29 +136,7 @@ EvaluationReport Evaluate(const Model& model, const DataSet& data, const Evaluat
 ReproduceReport Reproduce(const ReproduceSettings& s, const std::function<void(const std::string&)>& progress,
                           const std::function<bool()>& cancelled) {
   return Translate([&] {
-    ReproduceOptions o;
-    o.out = s.out;
-    o.cache = s.cache;
-    o.hand = s.hand;
-    o.datasets = s.datasets;
-    o.methods = s.methods;
-    o.presets = s.presets;
-    o.experiments = s.experiments;
-    o.views = s.views;
-    o.split = {s.split_train, s.split_validation, s.split_test};
-    o.seed = s.seed;
-    o.repeats = s.repeats;
-    o.actions = s.actions;
-    o.frames = s.frames;
-    o.components = s.components;
-    o.threads = s.threads;
-    o.features = s.features;
-    o.grasp_table = s.grasp_table;
-    o.scatter = s.scatter;
-    o.quick = s.quick;
-    o.fresh = s.fresh;
-    o.robust = s.robust;
-    const ReproduceSummary summary = grasptune::Reproduce(o, [&](const ReproduceEvent& e) {
+    const ReproduceSummary summary = grasptune::Reproduce(s, [&](const ReproduceEvent& e) {
       if (progress && e.kind != ReproduceEvent::Kind::kGenerating) progress(e.text);
     }, cancelled);
     ReproduceReport report;

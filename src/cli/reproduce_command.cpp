@@ -30,7 +30,8 @@ ReproduceOptions OptionsFrom(const ReproduceArgs& a) {
   o.out = a.out;
   o.cache = a.cache;
   o.hand = a.hand;
-  o.split = ParseSplit(a.split, "--split");
+  const SplitOptions split = ParseSplit(a.split, "--split");
+  o.split_train = split.train, o.split_validation = split.validation, o.split_test = split.test;
   if (!a.datasets.empty()) {
     o.datasets = SplitList(a.datasets);
     if (o.datasets.empty()) Fail("--datasets: no data set given");

@@ -79,11 +79,11 @@ ReproduceSummary Reproduce(const ReproduceOptions& a, const ReproduceProgress& p
     if (cancelled && cancelled()) throw ReproduceCancelled("reproduce: cancelled");
   };
   std::string why;
-  if (!a.IsValid(&why)) Fail("reproduce: {}", why);
+  if (!IsValid(a, &why)) Fail("reproduce: {}", why);
   ProtocolOptions options;
   options.repeats = a.repeats;
   options.seed = a.seed;
-  options.split = a.split;
+  options.split = SplitOf(a);
   options.quick = a.quick;
   options.components = a.components;
   options.features = a.features;
@@ -96,12 +96,13 @@ ReproduceSummary Reproduce(const ReproduceOptions& a, const ReproduceProgress& p
   for (const auto& w : a.experiments)
     if (std::find(KnownExperiments().begin(), KnownExperiments().end(), w) == KnownExperiments().end())
       Fail("experiments: unknown experiment '{}' (known: {})", w, fmt::join(KnownExperiments(), ", "));
-  std::filesystem::create_directories(a.out);
-  CheckWritable(a.out / "results.json", "output folder");
+  const std::filesystem::path out = a.out, cache = a.cache;
+  std::filesystem::create_directories(out);
+  CheckWritable(out / "results.json", "output folder");
   // A results.json of an earlier run would name predictions files that this
   // run overwrites: remove it, so the folder never holds a results.json that
   // disagrees with its CSV files (the new one is written, whole, at the end).
-  std::filesystem::remove(a.out / "results.json");
+  std::filesystem::remove(out / "results.json");
 
   std::vector<ReproduceDataset> datasets;
   for (size_t i = 0; i < names.size(); ++i) {
@@ -115,7 +116,7 @@ ReproduceSummary Reproduce(const ReproduceOptions& a, const ReproduceProgress& p
   // determines them (experiments/run_cache.h): a rerun after an interruption
   // recomputes only the runs that were not finished.
   ReproduceSummary summary;
-  summary.runs_dir = a.cache / "runs";
+  summary.runs_dir = cache / "runs";
   const std::filesystem::path& runs_dir = summary.runs_dir;
   std::vector<ReproduceEntry> entries;
   for (const auto& d : datasets) {
@@ -178,8 +179,8 @@ ReproduceSummary Reproduce(const ReproduceOptions& a, const ReproduceProgress& p
         for (size_t m = 0; m < got.size(); ++m) {
           ReproduceEntry& e = entries[first[m]];
           const std::string rel = fmt::format("{}/{}/{}/repeat-{}.csv", d.name, spec.name, e.method.Slug(), r);
-          std::filesystem::create_directories((a.out / rel).parent_path());
-          WritePredictionsCsv(a.out / rel, got[m]->predictions);
+          std::filesystem::create_directories((out / rel).parent_path());
+          WritePredictionsCsv(out / rel, got[m]->predictions);
           ++summary.predictions_files;
           ReproduceRun rr;
           rr.run = std::move(*got[m]);
@@ -207,12 +208,12 @@ ReproduceSummary Reproduce(const ReproduceOptions& a, const ReproduceProgress& p
   for (const auto& d : datasets)
     for (const auto& spec : d.experiments) summary.tables.push_back(FormatSummaryTable(entries, d.name, spec.name));
 
-  const ReportContext ctx{a.out, a.hand, seconds, a.seed, a.quick, a.repeats, a.features, a.components};
+  const ReportContext ctx{out, a.hand, seconds, a.seed, a.quick, a.repeats, a.features, a.components};
   summary.written = WriteReport(ctx, datasets, entries);
-  WriteFileAtomic(a.out / "results.md", ResultsPageText(ctx, options.split.ToString(), datasets, entries));
+  WriteFileAtomic(out / "results.md", ResultsPageText(ctx, options.split.ToString(), datasets, entries));
   summary.written.push_back("results.md");
   summary.results = ReproduceResultsJson(a, options, seconds, datasets, entries);
-  WriteFileAtomic(a.out / "results.json", DumpJson(summary.results, 1) + "\n");
+  WriteFileAtomic(out / "results.json", DumpJson(summary.results, 1) + "\n");
   summary.written.push_back("results.json");
   summary.threads = a.threads > 0 ? a.threads : omp_get_max_threads();
   summary.seconds = clock.Seconds();

@@ -17,38 +17,20 @@
 #include <nlohmann/json.hpp>
 
 #include "experiments/split.h"
+#include "grasptune/reproduce_settings.h"
 #include "util/error.h"
 
 namespace grasptune {
 
-struct ReproduceOptions {
-  std::filesystem::path out = "out";      // the results
-  std::filesystem::path cache = "cache";  // data sets and finished runs
-  std::string hand;                       // glTF hand mesh; empty: HandModel::DefaultPath()
-  std::vector<std::string> datasets;      // named data sets; empty: every one (DatasetPresetNames())
-  std::vector<std::string> methods;       // empty: every method (MethodNames())
-  // Presets of action-tuned: "best", "paper", "no-<departure>", or
-  // "ablation" (best, paper and every no-<departure>).
-  std::vector<std::string> presets = {"best", "paper"};
-  std::vector<std::string> experiments;  // empty: every experiment the data set's views allow
-  std::vector<double> views;             // data set azimuths instead of the preset's
-  SplitOptions split;                    // actions per class for training, validation, test
-  uint64_t seed = 1;                     // of the data, the splits and the training
-  int repeats = 5;                       // independent action splits per experiment
-  int actions = 0, frames = 0;           // > 0: per class and per action instead of the preset's
-  int components = 30;                   // features D
-  std::string features = "pca";          // a registered feature extractor
-  std::string grasp_table;               // a JSON grasp table whose classes replace or add to the built-in ones
-  std::string scatter = "synergy";       // posture scatter of the repeats: synergy or independent
-  int threads = 0;                       // 0: every core; the results do not depend on it
-  bool quick = false;                    // one grid point per network, short training: a smoke test
-  bool fresh = false;                    // recompute every run even where the cache holds it
-  bool robust = true;                    // ROBUST: perturbed test frames on repeat 0 (DA-TEST, DV-TEST-1 of paper)
+// The options: api::ReproduceSettings (include/grasptune/reproduce_settings.h),
+// declared once for the command line, Python and the C++ API.
+using ReproduceOptions = api::ReproduceSettings;
 
-  // The checks that need no file; Reproduce also checks the data sets'
-  // options, the grasp table and the output folder before any output.
-  bool IsValid(std::string* error) const;
-};
+// The checks that need no file; Reproduce also checks the data sets'
+// options, the grasp table and the output folder before any output.
+bool IsValid(const ReproduceOptions& options, std::string* error);
+// The actions per class for training, validation and test.
+SplitOptions SplitOf(const ReproduceOptions& options);
 
 // What a run reports while it works. The command line prints kDataset,
 // kRepeatDone and kWarning lines, draws a bar for kGenerating and shows

@@ -33,7 +33,7 @@ ReproduceDataset LoadReproduceDataset(const std::string& name, const GenerateOpt
   // them: a change of the generator (a scatter model, say) that keeps the
   // options text must not reuse a data set of the old code.
   const std::string file_key = d.cache_key + "\n" + CodeIdentity();
-  const auto path = options.cache / fmt::format("{}-{:016x}.h5", name, Fnv1a64(file_key.data(), file_key.size()));
+  const auto path = std::filesystem::path(options.cache) / fmt::format("{}-{:016x}.h5", name, Fnv1a64(file_key.data(), file_key.size()));
   d.file = path.string();
   if (std::filesystem::exists(path)) {
     try {
@@ -46,7 +46,7 @@ ReproduceDataset LoadReproduceDataset(const std::string& name, const GenerateOpt
                   fmt::format("cached data set unusable ({}); generating it again", e.what())});
     }
   }
-  std::filesystem::create_directories(options.cache);
+  std::filesystem::create_directories(std::filesystem::path(options.cache));
   const long total =
       long(g.classes.size() * g.azimuths_deg.size() * g.elevations_deg.size()) * g.actions * g.action.frames;
   GenerateSummary summary;

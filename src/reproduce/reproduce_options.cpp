@@ -11,23 +11,25 @@
 
 namespace grasptune {
 
-bool ReproduceOptions::IsValid(std::string* error) const {
+bool IsValid(const ReproduceOptions& o, std::string* error) {
   auto fail = [&](std::string why) {
     if (error) *error = std::move(why);
     return false;
   };
-  if (repeats < 1) return fail(fmt::format("repeats must be at least 1, got {}", repeats));
-  if (actions < 0) return fail(fmt::format("actions must be positive (0: the preset's), got {}", actions));
-  if (frames < 0) return fail(fmt::format("frames must be positive (0: the preset's), got {}", frames));
-  if (threads < 0) return fail(fmt::format("threads must be 0 (every core) or positive, got {}", threads));
-  if (scatter != "synergy" && scatter != "independent")
-    return fail(fmt::format("scatter must be 'synergy' or 'independent', got '{}'", scatter));
-  if (out.empty()) return fail("no output folder given");
-  if (cache.empty()) return fail("no cache folder given");
+  if (o.repeats < 1) return fail(fmt::format("repeats must be at least 1, got {}", o.repeats));
+  if (o.actions < 0) return fail(fmt::format("actions must be positive (0: the preset's), got {}", o.actions));
+  if (o.frames < 0) return fail(fmt::format("frames must be positive (0: the preset's), got {}", o.frames));
+  if (o.threads < 0) return fail(fmt::format("threads must be 0 (every core) or positive, got {}", o.threads));
+  if (o.scatter != "synergy" && o.scatter != "independent")
+    return fail(fmt::format("scatter must be 'synergy' or 'independent', got '{}'", o.scatter));
+  if (o.out.empty()) return fail("no output folder given");
+  if (o.cache.empty()) return fail("no cache folder given");
   std::string why;
-  if (!split.IsValid(&why)) return fail("split: " + why);
+  if (!SplitOf(o).IsValid(&why)) return fail("split: " + why);
   return true;
 }
+
+SplitOptions SplitOf(const ReproduceOptions& o) { return {o.split_train, o.split_validation, o.split_test}; }
 
 std::vector<MethodSpec> ReproduceMethods(const ReproduceOptions& options) {
   std::vector<std::string> presets;

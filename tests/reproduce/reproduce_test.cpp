@@ -22,8 +22,8 @@ namespace fs = std::filesystem;
 
 ReproduceOptions Tiny(const fs::path& dir) {
   ReproduceOptions o;
-  o.out = dir / "out";
-  o.cache = dir / "cache";
+  o.out = (dir / "out").string();
+  o.cache = (dir / "cache").string();
   o.datasets = {"paper"};
   o.methods = {"mean-pose", "action-tuned"};
   o.presets = {"best"};
@@ -31,7 +31,7 @@ ReproduceOptions Tiny(const fs::path& dir) {
   o.actions = 6;
   o.frames = 3;
   o.views = {0};
-  o.split = {2, 1, 3};
+  o.split_train = 2, o.split_validation = 1, o.split_test = 3;
   o.components = 4;
   o.quick = true;
   o.repeats = 2;
@@ -59,7 +59,7 @@ TEST(Reproduce, BadOptionsFailBeforeAnyOutput) {
   fails([](ReproduceOptions& o) { o.presets = {}; });
   fails([](ReproduceOptions& o) { o.datasets = {"nope"}; });
   fails([](ReproduceOptions& o) { o.experiments = {"DX-TEST"}; });
-  fails([](ReproduceOptions& o) { o.split = {0, 1, 1}; });
+  fails([](ReproduceOptions& o) { o.split_train = 0; });
   fails([](ReproduceOptions& o) { o.scatter = "wobbly"; });
   EXPECT_FALSE(fs::exists(dir / "out"));
   EXPECT_FALSE(fs::exists(dir / "cache"));
@@ -82,7 +82,7 @@ TEST(Reproduce, CancelledRunResumesAndWritesWhatItReturns) {
   };
   EXPECT_THROW(Reproduce(o, progress, [&] { return repeats_done == 1; }), ReproduceCancelled);
   EXPECT_EQ(repeats_done, 1);
-  EXPECT_FALSE(fs::exists(o.out / "results.json"));
+  EXPECT_FALSE(fs::exists(fs::path(o.out) / "results.json"));
   EXPECT_NE(std::find(kinds.begin(), kinds.end(), ReproduceEvent::Kind::kGenerating), kinds.end());
   EXPECT_NE(std::find(kinds.begin(), kinds.end(), ReproduceEvent::Kind::kDataset), kinds.end());
 
@@ -94,12 +94,12 @@ TEST(Reproduce, CancelledRunResumesAndWritesWhatItReturns) {
   EXPECT_EQ(s.predictions_files, 4u);
   EXPECT_EQ(s.tables.size(), 1u);
   EXPECT_NE(std::find(s.written.begin(), s.written.end(), "report.md"), s.written.end());
-  EXPECT_EQ(Read(o.out / "results.json"), DumpJson(s.results, 1) + "\n");
+  EXPECT_EQ(Read(fs::path(o.out) / "results.json"), DumpJson(s.results, 1) + "\n");
   EXPECT_EQ(s.results["experiments"].size(), 2u);
-  EXPECT_TRUE(fs::exists(o.out / "paper/DA-TEST/mean-pose-best/repeat-1.csv"));
+  EXPECT_TRUE(fs::exists(fs::path(o.out) / "paper/DA-TEST/mean-pose-best/repeat-1.csv"));
   // results.md (docs/results.md's source): per method the mean over the test
   // sets of results.json's per-set means, with the smallest and largest.
-  const std::string page = Read(o.out / "results.md");
+  const std::string page = Read(fs::path(o.out) / "results.md");
   EXPECT_NE(std::find(s.written.begin(), s.written.end(), "results.md"), s.written.end());
   for (const auto& e : s.results["experiments"]) {
     std::vector<double> rms;
