@@ -1,7 +1,8 @@
 // Photometric augmentation of training frames: disabled it copies; the same
 // (seed, row) gives the same bytes and other rows other draws; a blur keeps
 // the frame's total level and lowers its detail, a gain only brightens, noise
-// keeps the mean; bad options are refused by name.
+// keeps the mean and stays within its bound, uncorrelated between
+// neighbours; bad options are refused by name.
 #include "features/photometric_augmentation.h"
 
 #include <gtest/gtest.h>
@@ -111,6 +112,32 @@ TEST(PhotometricAugmentation, NoiseKeepsTheMeanOfTheHand) {
     moved += dd;
   }
   EXPECT_GT(moved, 0);
+}
+
+// Noise on a flat mid-gray frame (nothing clipped): its SD within the drawn
+// bound (plus the rounding's), and neighbours uncorrelated, the two values of
+// each Box-Muller pair included (even x: a pair; odd x: two pairs).
+TEST(PhotometricAugmentation, NoiseWithinItsBoundAndUncorrelatedBetweenNeighbours) {
+  const PhotometricAugmentation o = Only(0, 1, 0);
+  const std::vector<uint8_t> flat(size_t(kW) * kH, 128);
+  double pair = 0, across = 0, var = 0;
+  int rows_with_noise = 0;
+  for (uint64_t row = 0; row < 40; ++row) {
+    std::vector<uint8_t> out(flat.size());
+    AugmentFrame(o, 3, row, flat.data(), out.data(), kW, kH);
+    double v = 0, p = 0, a = 0;
+    for (size_t i = 0; i < out.size(); ++i) v += (out[i] - 128.0) * (out[i] - 128.0);
+    for (size_t i = 0; i + 1 < out.size(); i += 2) p += (out[i] - 128.0) * (out[i + 1] - 128.0);
+    for (size_t i = 1; i + 1 < out.size(); i += 2) a += (out[i] - 128.0) * (out[i + 1] - 128.0);
+    v /= double(out.size());
+    EXPECT_LE(std::sqrt(v), o.noise_sd_max * 1.05 + 0.5) << "row " << row;
+    if (v < 4) continue;  // sd drawn near 0: rounding only
+    ++rows_with_noise;
+    var += v, pair += p / double(out.size() / 2), across += a / double(out.size() / 2);
+  }
+  ASSERT_GT(rows_with_noise, 20);
+  EXPECT_LT(std::abs(pair / var), 0.05);    // correlation within a pair
+  EXPECT_LT(std::abs(across / var), 0.05);  // and between pairs
 }
 
 TEST(PhotometricAugmentation, BadOptionsAreRefusedByName) {
