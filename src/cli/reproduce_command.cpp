@@ -114,7 +114,7 @@ void AddReproduceCommand(CLI::App& app) {
   cmd->add_option("--preset", a->presets,
                   "Comma list of presets of action-tuned: best, paper, paper-strict (the MDN alone), no-<departure> "
                   "(best with that one departure from the paper switched off), paper+<departure> (paper with that "
-                  "one switched on too), or ablation (best, paper, paper-strict and every no-<departure>)")
+                  "one switched on too), no-<a>+no-<b> (best with each of those switched off), or ablation (best, paper, paper-strict and every no-<departure>)")
       ->capture_default_str();
   cmd->add_option("--experiments", a->experiments, "Comma list of experiments (default: all: DA-TEST, DV-TEST-1, DV-TEST-2, DV-TEST-2-JITTER, ANY-VIEW)");
   cmd->add_option("--split", a->split, "Actions per class for training/validation/test")->capture_default_str();

@@ -1,5 +1,7 @@
 #include "experiments/presets.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -66,7 +68,31 @@ const std::vector<std::string>& BankPresetNames() {
   return names;
 }
 
+namespace {
+
+// The departures named by "no-<a>+no-<b>..." (at least two, each once);
+// empty when `name` is not of that form.
+std::vector<const PaperDeparture*> SwitchedOff(const std::string& name) {
+  std::vector<const PaperDeparture*> off;
+  size_t at = 0;
+  while (at <= name.size()) {
+    const size_t end = std::min(name.find('+', at), name.size());
+    const std::string part = name.substr(at, end - at);
+    const PaperDeparture* found = nullptr;
+    for (const auto& d : PaperDepartures())
+      if (part == "no-" + d.name) found = &d;
+    if (!found || std::find(off.begin(), off.end(), found) != off.end()) return {};
+    off.push_back(found);
+    at = end + 1;
+  }
+  if (off.size() < 2) return {};
+  return off;
+}
+
+}  // namespace
+
 bool IsBankPreset(const std::string& name) {
+  if (!SwitchedOff(name).empty()) return true;
   for (const auto& n : BankPresetNames())
     if (n == name) return true;
   for (const auto& d : PaperDepartures())
@@ -87,13 +113,17 @@ BankTrainOptions BankPreset(const std::string& name) {
       d.revert(o);
       return o;
     }
+  if (const auto off = SwitchedOff(name); !off.empty()) {
+    for (const PaperDeparture* d : off) d->revert(o);
+    return o;
+  }
   for (const auto& kept : PaperDepartures())
     if (!kept.in_paper && name == "paper+" + kept.name) {
       for (const auto& d : PaperDepartures())
         if (&d != &kept && !d.in_paper) d.revert(o);
       return o;
     }
-  Fail("unknown preset '{}' (known: {}, or paper+<departure>)", name, fmt::join(BankPresetNames(), ", "));
+  Fail("unknown preset '{}' (known: {}, paper+<departure> or no-<departure>+no-<departure>...)", name, fmt::join(BankPresetNames(), ", "));
 }
 
 }  // namespace grasptune

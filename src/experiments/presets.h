@@ -9,6 +9,8 @@
 //   no-<departure>  best with that one departure switched off (the ablation)
 //   paper+<departure>  paper with that one departure switched on as well (not
 //                   listed by BankPresetNames; for the departures not in paper)
+//   no-<a>+no-<b>...  best with each of those departures switched off (not
+//                   listed; e.g. best as it was before two departures came)
 // The departures of `best` from the paper, each one named, so the report and
 // README can list them and an ablation can switch them off one at a time.
 #include <string>
@@ -29,7 +31,7 @@ struct PaperDeparture {
 
 const std::vector<PaperDeparture>& PaperDepartures();
 const std::vector<std::string>& BankPresetNames();  // {"best", "paper", "paper-strict", "no-<departure>"...}
-// A listed name or paper+<departure>.
+// A listed name, paper+<departure> or no-<a>+no-<b>...
 bool IsBankPreset(const std::string& name);
 // Throws Error naming the known presets when `name` is unknown.
 BankTrainOptions BankPreset(const std::string& name);

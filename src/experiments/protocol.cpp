@@ -47,7 +47,7 @@ bool ProtocolOptions::IsValid(std::string* error) const {
     if (std::find(names.begin(), names.end(), m.method) == names.end())
       return fail(fmt::format("unknown method '{}' (known: {})", m.method, fmt::join(names, ", ")));
     if (!IsBankPreset(m.preset))
-      return fail(fmt::format("unknown preset '{}' (known: {}, or paper+<departure>)", m.preset,
+      return fail(fmt::format("unknown preset '{}' (known: {}, paper+<departure> or no-<departure>+no-<departure>...)", m.preset,
                               fmt::join(BankPresetNames(), ", ")));
     if (m.method != "action-tuned" && m.preset != "best")
       return fail(fmt::format("method '{}' has only the preset 'best'", m.method));

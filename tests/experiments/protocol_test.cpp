@@ -317,5 +317,26 @@ TEST(Presets, PaperPlusOneDepartureDiffersFromPaperInThatDepartureOnly) {
   EXPECT_FALSE(IsBankPreset("paper+"));
 }
 
+TEST(Presets, SeveralDeparturesSwitchedOffAtOnce) {
+  const BankTrainOptions best = BankPreset("best");
+  const std::string name = "no-frame-normalisation+no-photometric-augmentation";
+  ASSERT_TRUE(IsBankPreset(name));
+  const BankTrainOptions both = BankPreset(name);
+  EXPECT_FALSE(both.normalization.enabled);
+  EXPECT_FALSE(both.augmentation.enabled);
+  BankTrainOptions expected = best;  // the same as switching the two off one after the other
+  for (const auto& d : PaperDepartures())
+    if (d.name == "frame-normalisation" || d.name == "photometric-augmentation") d.revert(expected);
+  EXPECT_EQ(DumpJson(both.ToJson()), DumpJson(expected.ToJson()));
+  EXPECT_EQ(DumpJson(BankPreset("no-photometric-augmentation+no-frame-normalisation").ToJson()),
+            DumpJson(both.ToJson()));  // in either order
+  // One part unknown, repeated, not a no-, or a single part: not this form.
+  for (const std::string bad : {"no-frame-normalisation+no-such-departure", "no-frame-normalisation+no-frame-normalisation",
+                                "no-frame-normalisation+paper", "no-frame-normalisation+", "+no-frame-normalisation"}) {
+    EXPECT_FALSE(IsBankPreset(bad)) << bad;
+    EXPECT_THROW(BankPreset(bad), Error) << bad;
+  }
+}
+
 }  // namespace
 }  // namespace grasptune
