@@ -289,7 +289,7 @@ void BindModel(py::module_& m) {
       },
       py::arg("dataset"), py::kw_only(), py::arg("classes") = py::none(),
       py::arg("views") = std::vector<double>{0}, py::arg("elevation") = 0.0,
-      py::arg("split") = std::tuple<int, int, int>{5, 5, 10}, py::arg("seed") = 1, py::arg("components") = 30,
+      py::arg("split") = std::tuple<int, int, int>{5, 5, 10}, py::arg("seed") = 1, py::arg("components") = 0,
       py::arg("features") = "pca", py::arg("preset") = "best", py::arg("quick") = false, py::arg("threads") = 0,
       py::arg("mdn_hidden") = py::none(), py::arg("mdn_kernels") = py::none(), py::arg("mlp_hidden") = py::none(),
       py::arg("mdn_optimizer") = py::none(), py::arg("mdn_select") = py::none(), py::arg("mdn_skip") = py::none(),

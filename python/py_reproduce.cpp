@@ -86,7 +86,7 @@ void BindReproduce(py::module_& m) {
       py::arg("methods") = py::none(), py::arg("presets") = std::vector<std::string>{"best", "paper"},
       py::arg("experiments") = py::none(), py::arg("views") = py::none(),
       py::arg("split") = std::tuple<int, int, int>{5, 5, 10}, py::arg("seed") = 1, py::arg("repeats") = 5,
-      py::arg("actions") = 0, py::arg("frames") = 0, py::arg("components") = 30, py::arg("features") = "pca",
+      py::arg("actions") = 0, py::arg("frames") = 0, py::arg("components") = 0, py::arg("features") = "pca",
       py::arg("hand") = py::none(), py::arg("grasp_table") = py::none(), py::arg("scatter") = "synergy",
       py::arg("threads") = 0, py::arg("quick") = false, py::arg("fresh") = false, py::arg("robust") = true,
       py::arg("progress") = py::none(),

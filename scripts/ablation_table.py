@@ -58,7 +58,7 @@ def main(out, dataset="paper"):
         if e["preset"] not in presets:
             presets.append(e["preset"])
     print(f"Ablation on `{dataset}`, {res['repeats']} repeats (mean ± sd), features {res['features']} "
-          f"D = {res['components']}:\n")
+          f"D = {res['components'] or 'each preset’s (50; 30 in paper and no-features-50)'}:\n")
     print("| preset | what changes | DA PG RMS | DA WH RMS | DA PG E_SEL | DA WH E_SEL | DV-TEST-1 RMS (mean of views) | DV-TEST-1 E_SEL |")
     print("|---|---|---:|---:|---:|---:|---:|---:|")
     for p in presets:

@@ -23,7 +23,7 @@ struct ReproduceSettings {
   std::uint64_t seed = 1;                // of the data, the splits and the training
   int repeats = 5;                       // independent action splits per experiment
   int actions = 0, frames = 0;           // > 0: per class and per action instead of the preset's
-  int components = 30;                   // features D
+  int components = 0;                    // features D; 0: each preset's (best 50, paper 30)
   std::string features = "pca";          // a registered feature extractor
   std::string grasp_table;               // a JSON grasp table whose classes replace or add to the built-in ones
   std::string scatter = "synergy";       // posture scatter of the repeats: synergy or independent

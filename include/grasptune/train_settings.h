@@ -15,7 +15,7 @@ struct TrainSettings {
   double elevation = 0;
   int split_train = 5, split_validation = 5, split_test = 10;  // actions per class
   std::uint64_t seed = 1;
-  int components = 30;
+  int components = 0;  // features D; 0: the preset's (best 50, paper 30)
   std::string features = "pca";
   std::string preset = "best";  // "best", "paper", "paper-strict", "no-<departure>" or "paper+<departure>"
   bool quick = false;  // one grid point per network

@@ -70,6 +70,7 @@ bool BankTrainOptions::IsValid(std::string* error) const {
   if (!normalization.IsValid(&why)) return fail(why);
   if (!augmentation.IsValid(&why)) return fail(why);
   if (threads < 0) return fail("threads must be >= 0");
+  if (default_components < 1) return fail("the default number of features must be positive");
   return true;
 }
 
@@ -87,7 +88,8 @@ nlohmann::json BankTrainOptions::ToJson() const {
   return {{"mdn_hidden", mdn_hidden}, {"mdn_kernels", mdn_kernels}, {"mlp_hidden", mlp_hidden},
           {"mdn", train(mdn)},        {"mlp", train(mlp)},          {"seed", seed},
           {"select_mdn_by_estimate", select_mdn_by_estimate}, {"mdn_skip", SkipPathToString(mdn_skip)},
-          {"normalization", normalization.ToJson()}, {"augmentation", augmentation.ToJson()}};
+          {"normalization", normalization.ToJson()}, {"augmentation", augmentation.ToJson()},
+          {"default_components", default_components}};
 }
 
 std::string SkipPathToString(SkipPath p) {

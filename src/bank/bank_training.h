@@ -62,6 +62,9 @@ struct BankTrainOptions {
   // before the normalisation (features/photometric_augmentation.h); test
   // frames never are. Disabled: frames as rendered, as the paper.
   PhotometricAugmentation augmentation;  // enabled by the constructor
+  // Features D of a bank whose spec does not set one (BankSpec::components
+  // 0): 50 here, the paper's 30 in preset paper (the departure features-50).
+  int default_components = 50;
   uint64_t seed = 1;
   int threads = 0;  // 0: OpenMP's default
   BankTrainOptions();

@@ -20,7 +20,7 @@ struct ReproduceArgs {
   std::string out = "out", cache = "cache", hand;
   std::string datasets, methods, presets = "best,paper", views, split = "5/5/10", experiments;
   uint64_t seed = 1;
-  int threads = 0, repeats = 5, actions = 0, frames = 0, components = 30;
+  int threads = 0, repeats = 5, actions = 0, frames = 0, components = 0;
   std::string features = "pca", grasp_table, scatter = "synergy";
   bool quick = false, quiet = false, fresh = false, robust = true;
 };
@@ -126,7 +126,7 @@ void AddReproduceCommand(CLI::App& app) {
                   "(each angle on its own, as earlier versions)")
       ->check(CLI::IsMember({"synergy", "independent"}))
       ->capture_default_str();
-  cmd->add_option("--components", a->components, "Features D (the paper's 30)")->capture_default_str();
+  cmd->add_option("--components", a->components, "Features D of every method; 0: each preset's (best 50 and the methods on its features, paper the paper's 30)")->capture_default_str();
   cmd->add_option("--features", a->features, FeatureHelp())->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--hand", a->hand, "Hand model (glTF; default data/hand/right.glb)");

@@ -20,7 +20,7 @@ struct TrainArgs {
       mdn_select, mdn_skip, preset = "best";
   double elevation = 0;
   uint64_t seed = 1;
-  int components = 30, threads = 0;
+  int components = 0, threads = 0;
   std::string features = "pca";
   int mdn_iterations = -1, mlp_iterations = -1, mdn_patience = -1, mlp_patience = -1;
   bool quick = false, quiet = false;
@@ -96,7 +96,7 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_option("--elevation", a->elevation, "View elevation of the modules (degrees)")->capture_default_str();
   cmd->add_option("--split", a->split, "Actions per class for training/validation/test")->capture_default_str();
   cmd->add_option("--seed", a->seed, "Seed of the split, the PCA and every training job")->capture_default_str();
-  cmd->add_option("--components", a->components, "Number of features D")->capture_default_str();
+  cmd->add_option("--components", a->components, "Number of features D; 0: the preset's (best 50, paper the paper's 30)")->capture_default_str();
   cmd->add_option("--features", a->features, FeatureHelp())->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--mdn-iterations", a->mdn_iterations, fmt::format("Cap on SCG iterations per MDN (default {})", defaults.mdn.optimizer_options.max_iterations));

@@ -22,7 +22,7 @@ bool BankSpec::IsValid(std::string* error) const {
   };
   if (classes.empty()) return fail("no grasp classes");
   if (views.empty()) return fail("no views");
-  if (components < 1) return fail("the number of features must be positive");
+  if (components < 0) return fail("the number of features must be positive (0: the preset's)");
   std::string why;
   if (!split.IsValid(&why)) return fail(why);
   if (!train.IsValid(&why)) return fail(why);
@@ -207,8 +207,10 @@ PreparedFeatures PrepareFeatures(const Dataset& data, const std::string& source,
                            std::move(all_rows), spec.train.threads);
 
   // FE: fitted on the training images of every module, pixels scaled to [0, 1].
-  std::shared_ptr<FeatureExtractor> fe =
-      MakeFeatureExtractor({spec.features, spec.components, data.height, data.width});
+  // The preset's D (spec.components 0) is at most the training images, so
+  // that a small data set still trains; a D asked for is taken as it is.
+  const int d = spec.components > 0 ? spec.components : std::min<int>(spec.Components(), int(fe_rows.size()));
+  std::shared_ptr<FeatureExtractor> fe = MakeFeatureExtractor({spec.features, d, data.height, data.width});
   {
     const size_t pix = data.pixels_per_image();
     RowMatrixXf images(fe_rows.size(), pix);
@@ -256,7 +258,7 @@ ModuleBank TrainBank(const Dataset& data, const std::string& source, const BankS
   nlohmann::json info = {{"classes", spec.classes},
                          {"views", spec.views},
                          {"elevation", spec.elevation},
-                         {"components", spec.components},
+                         {"components", prepared.extractor->output_dim()},
                          {"features", spec.features},
                          {"seed", spec.seed},
                          {"split", prepared.split.ToJson()},

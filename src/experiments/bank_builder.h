@@ -25,10 +25,11 @@ struct BankSpec {
   double view_band_deg = 0;
   SplitOptions split;
   uint64_t seed = 1;       // split, PCA and every training job derive from it
-  int components = 30;     // D
+  int components = 0;      // D; 0: train.default_components (the preset's), at most the training images
   std::string features = "pca";  // a registered feature extractor (features/feature_extractor.h)
   BankTrainOptions train;  // its seed is replaced by `seed`
   bool IsValid(std::string* error) const;
+  int Components() const { return components > 0 ? components : train.default_components; }
 };
 
 struct BuildSummary {

@@ -50,7 +50,7 @@ std::vector<ExperimentSpec> ExperimentsForViews(std::vector<double> views, const
 struct ExperimentOptions {
   SplitOptions split;
   uint64_t seed = 1;
-  int components = 30;
+  int components = 0;  // features D; 0: the preset's (train.default_components)
   BankTrainOptions train;
   EstimateOptions estimate;
 };

@@ -24,7 +24,7 @@ const std::vector<PaperDeparture>& PaperDepartures() {
       {"mdn-stop-estimate", "MDN early stopping on the validation error of its estimate",
        "early stopping (if any) on the validation likelihood, the training error function",
        [](BankTrainOptions& o) { o.mdn.validate_estimate = plain.validate_estimate; }},
-      {"mdn-shared-input-scale", "one scale for all 30 MDN inputs (their relative variances kept)",
+      {"mdn-shared-input-scale", "one scale for all MDN inputs (their relative variances kept)",
        "each input standardised on its own", [](BankTrainOptions& o) { o.mdn.shared_input_scale = plain.shared_input_scale; }},
       {"mdn-shared-skip",
        "the skip path fitted on the pooled training frames of all modules, each module's own ridge fit shrunk "
@@ -55,6 +55,8 @@ const std::vector<PaperDeparture>& PaperDepartures() {
        "seed: half blurred (Gaussian, sigma 0.3-1.0 px), half given sensor noise (sd 0-8 gray levels), a third "
        "brightened (gain 1-1.25, clipped at 255)",
        "the frames as rendered", [](BankTrainOptions& o) { o.augmentation.enabled = false; }},
+      {"features-50", "50 features (D) unless the run sets D: more of the hand's shape once the framing is taken out",
+       "D = 30", [](BankTrainOptions& o) { o.default_components = 30; }},
   };
   return list;
 }

@@ -39,7 +39,7 @@ bool ProtocolOptions::IsValid(std::string* error) const {
     return false;
   };
   if (repeats < 1) return fail("repeats must be at least 1");
-  if (components < 1) return fail("the number of features must be positive");
+  if (components < 0) return fail("the number of features must be positive (0: each preset's)");
   if (threads < 0) return fail("threads must be >= 0");
   if (methods.empty()) return fail("no methods to run");
   const auto names = MethodNames();
@@ -174,15 +174,17 @@ std::vector<MethodRun> RunRepeat(const ExperimentFrames& frames, const std::stri
   std::map<std::string, ModuleBank> banks;
   std::map<std::string, double> bank_seconds;
   std::map<std::string, std::vector<std::string>> bank_reports;
-  // Features for presets whose frames differ from `best`'s (raw frames, or
-  // not augmented), keyed by (normalised, augmented).
-  std::map<std::pair<bool, bool>, PreparedFeatures> other_prep;
+  // Features for presets whose frames or D differ from `best`'s (raw frames,
+  // not augmented, the paper's D), keyed by (normalised, augmented, D).
+  using FeatureKey = std::tuple<bool, bool, int>;
+  std::map<FeatureKey, PreparedFeatures> other_prep;
   for (const auto& p : presets) {
     BankSpec bp = b;
     bp.train = options.TrainOptions(p);
     BuildSummary s;
-    const std::pair<bool, bool> frames{bp.train.normalization.enabled, bp.train.augmentation.enabled};
-    const bool other = frames != std::pair{b.train.normalization.enabled, b.train.augmentation.enabled};
+    const FeatureKey frames{bp.train.normalization.enabled, bp.train.augmentation.enabled, bp.Components()};
+    const bool other =
+        frames != FeatureKey{b.train.normalization.enabled, b.train.augmentation.enabled, b.Components()};
     if (other && !other_prep.count(frames)) other_prep.emplace(frames, PrepareFeatures(data, source, bp));
     banks.emplace(p, TrainBank(data, source, bp, other ? other_prep.at(frames) : prep, &s));
     bank_seconds[p] = s.seconds;

@@ -34,7 +34,7 @@ struct ProtocolOptions {
   int repeats = 5;
   uint64_t seed = 1;
   SplitOptions split;
-  int components = 30;
+  int components = 0;  // features D of every method; 0: each preset's (best 50, paper 30; the baselines best's)
   std::string features = "pca";  // registered feature extractor of every method
   // One grid point per network and short training, for both presets (smoke
   // tests, not the paper).

@@ -17,6 +17,11 @@
 #include "util/version.h"
 
 namespace grasptune {
+
+std::string ComponentsText(int components) {
+  if (components > 0) return std::to_string(components);
+  return "each preset's: 50 in `best` and the methods on its features, the paper's 30 in `paper`";
+}
 namespace {
 
 enum class Metric { kRms, kEsel, kEnorm, kMae, kActionClass };
@@ -251,7 +256,7 @@ std::vector<std::string> WriteReport(const ReportContext& ctx, const std::vector
       "Departures of preset `best` from the paper (all switched off in preset `paper-strict`, all but the one "
       "marked in preset `paper`):\n\n",
       kVersion, ctx.seed, ctx.quick ? "quick (one point per network, short training)" : "full", ctx.repeats,
-      ctx.features, ctx.components, ProjectionKernelName(), ctx.seconds);
+      ctx.features, ComponentsText(ctx.components), ProjectionKernelName(), ctx.seconds);
   for (const auto& d : PaperDepartures())
     md += fmt::format("- `{}`{}: {} (paper: {})\n", d.name, d.in_paper ? " (kept in preset `paper`)" : "", d.ours,
                       d.paper);

@@ -53,8 +53,10 @@ struct ReportContext {
   bool quick = false;
   int repeats = 1;
   std::string features = "pca";
-  int components = 30;
+  int components = 0;  // 0: each preset's
 };
+// "30", or for 0 what each preset takes.
+std::string ComponentsText(int components);
 
 // Plain-text tables of one (data set, experiment): RMS and E_SEL, mean +- sd
 // over repeats per method, the paper's figures in the last row.

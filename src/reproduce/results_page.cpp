@@ -112,7 +112,7 @@ std::string ResultsPageText(const ReportContext& ctx, const std::string& split,
       "(training / validation / test actions per class), features `{}` (D = {}). Every method of a repeat sees the "
       "same split, features and test frames.\n\n",
       kVersion, ctx.seed, ctx.quick ? "quick (one point per network, short training)" : "the full", ctx.repeats,
-      ctx.repeats == 1 ? "" : "s", split, ctx.features, ctx.components);
+      ctx.repeats == 1 ? "" : "s", split, ctx.features, ComponentsText(ctx.components));
   md += "| data set | classes | views (degrees) | actions per class | frames per action | frames |\n"
         "|---|---|---|---:|---:|---:|\n";
   for (const auto& d : datasets)

@@ -2,7 +2,8 @@
 // set: the normalisation is saved with it and applied by Estimate exactly as
 // a caller that normalises first (the command line); a frame without a hand
 // is an error naming it; presets paper and no-frame-normalisation train on
-// raw frames; older model files (format 3) load without normalisation.
+// raw frames; older model files (format 3) load without normalisation; D is
+// the preset's, capped on a small set.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -45,6 +46,29 @@ struct Fixture {
 const Fixture& Shared() {
   static const Fixture f;
   return f;
+}
+
+// D: the preset's unless the spec sets one (best 50, paper the paper's 30);
+// the preset's is capped at the training images (32 here: 2 actions x 8
+// frames x 2 classes), a D asked for beyond them is an error.
+TEST(NormalizedBank, PresetsDAndItsCapOnSmallSets) {
+  BankSpec spec;
+  EXPECT_EQ(spec.Components(), 50);
+  spec.train = BankPreset("paper");
+  EXPECT_EQ(spec.Components(), 30);
+  spec.train = BankPreset("no-features-50");
+  EXPECT_EQ(spec.Components(), 30);
+  spec.components = 12;
+  EXPECT_EQ(spec.Components(), 12);
+
+  BankSpec small;
+  small.split = SplitOptions{2, 1, 2};
+  small.train.augmentation.enabled = false;
+  EXPECT_EQ(PrepareFeatures(Shared().data, "small set", small).extractor->output_dim(), 32);
+  small.components = 20;
+  EXPECT_EQ(PrepareFeatures(Shared().data, "small set", small).extractor->output_dim(), 20);
+  small.components = 40;
+  EXPECT_THROW(PrepareFeatures(Shared().data, "small set", small), Error);
 }
 
 TEST(NormalizedBank, PresetBestNormalisesAndThePaperDoesNot) {

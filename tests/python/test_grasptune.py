@@ -219,7 +219,7 @@ def test_model_info(model):
     for m in info["modules"]:
         assert m["mdn"]["hidden"] == 9 and m["mdn"]["kernels"] == 4  # the quick grid
         assert m["mdn"]["choice"] == 0 and len(m["mdn"]["grid"]) == 1
-    assert info["features"] == {"name": "pca", "inputs": 98 * 135, "components": 30}
+    assert info["features"] == {"name": "pca", "inputs": 98 * 135, "components": 50}  # preset best's D
     assert info["info"]["split"]["split"] == "2/2/2"
     assert model.class_names == ["PG", "WH"] and model.views == [-40, 0, 40]
     assert model.image_size == (98, 135)
