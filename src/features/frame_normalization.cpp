@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "util/error.h"
+#include "util/image.h"
 #include "util/parallel.h"
 
 namespace grasptune {
@@ -267,7 +268,7 @@ Framing FrameNormalizer::Normalize(const uint8_t* image, int width, int height, 
           acc += top + r.frac * (bottom - top);
         }
       }
-      out[size_t(y) * width_ + x] = uint8_t(std::clamp(int(std::lround(acc * norm)), 0, 255));
+      out[size_t(y) * width_ + x] = GrayLevel(acc * norm);  // acc * norm is a float in [0, 255]
     }
   return f;
 }

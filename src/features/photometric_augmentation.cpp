@@ -19,18 +19,43 @@ void GaussianBlur(std::vector<double>& img, int w, int h, double sigma) {
   for (int i = -r; i <= r; ++i) sum += k[size_t(i + r)] = std::exp(-0.5 * i * i / (sigma * sigma));
   for (double& v : k) v /= sum;
   std::vector<double> tmp(img.size());
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
+  // Each output is the same sum in the same order (taps -r..r) wherever it
+  // lies; only the pixels within r of an edge need the clamped index, the
+  // rest take the loops without it, which the compiler vectorises across x.
+  for (int y = 0; y < h; ++y) {
+    const double* in = img.data() + size_t(y) * w;
+    double* to = tmp.data() + size_t(y) * w;
+    auto clamped = [&](int x) {
       double a = 0;
-      for (int i = -r; i <= r; ++i) a += k[size_t(i + r)] * img[size_t(y) * w + size_t(std::clamp(x + i, 0, w - 1))];
-      tmp[size_t(y) * w + x] = a;
+      for (int i = -r; i <= r; ++i) a += k[size_t(i + r)] * in[std::clamp(x + i, 0, w - 1)];
+      to[x] = a;
+    };
+    const int lo = std::min(r, w), hi = std::max(lo, w - r);  // [lo, hi): every tap inside
+    for (int x = 0; x < lo; ++x) clamped(x);
+    for (int x = lo; x < hi; ++x) to[x] = 0;
+    for (int i = -r; i <= r; ++i) {
+      const double ki = k[size_t(i + r)];
+      for (int x = lo; x < hi; ++x) to[x] += ki * in[x + i];
     }
-  for (int y = 0; y < h; ++y)
+    for (int x = hi; x < w; ++x) clamped(x);
+  }
+  for (int y = 0; y < h; ++y) {
+    double* to = img.data() + size_t(y) * w;
+    if (y >= r && y + r < h) {
+      for (int x = 0; x < w; ++x) to[x] = 0;
+      for (int i = -r; i <= r; ++i) {
+        const double ki = k[size_t(i + r)];
+        const double* in = tmp.data() + size_t(y + i) * w;
+        for (int x = 0; x < w; ++x) to[x] += ki * in[x];
+      }
+      continue;
+    }
     for (int x = 0; x < w; ++x) {
       double a = 0;
       for (int i = -r; i <= r; ++i) a += k[size_t(i + r)] * tmp[size_t(std::clamp(y + i, 0, h - 1)) * w + x];
-      img[size_t(y) * w + x] = a;
+      to[x] = a;
     }
+  }
 }
 
 }  // namespace

@@ -8,8 +8,25 @@
 
 namespace grasptune {
 
-// A computed gray level, rounded to the nearest and clamped to 0..255.
-inline uint8_t GrayLevel(double v) { return uint8_t(std::clamp(std::lround(v), 0L, 255L)); }
+// A computed gray level, rounded to the nearest (halves away from zero) and
+// clamped to 0..255: the value of clamp(std::lround(v), 0, 255), inline,
+// because glibc's lround is an out-of-line call per pixel that the loops of
+// the augmentation and the perturbations cannot vectorise. NaN and values
+// lround cannot represent (>= 2^63) give 0, as lround's LONG_MIN clamped.
+inline uint8_t GrayLevel(double v) {
+  if (!(v >= 0.5) || v >= 9223372036854775808.0) return 0;
+  if (v >= 254.5) return 255;
+  const int whole = int(v);  // v in [0.5, 254.5): truncation is the floor
+  return uint8_t(whole + (v - whole >= 0.5 ? 1 : 0));  // v - whole is exact
+}
+// The same for a float (std::lround of the float, clamped), for every v
+// below 2^31 and NaN.
+inline uint8_t GrayLevel(float v) {
+  if (!(v >= 0.5f)) return 0;
+  if (v >= 254.5f) return 255;
+  const int whole = int(v);
+  return uint8_t(whole + (v - float(whole) >= 0.5f ? 1 : 0));
+}
 
 struct GrayImage {
   int width = 0, height = 0;

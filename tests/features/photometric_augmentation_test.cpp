@@ -6,9 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <random>
 #include <vector>
+
+#include "nn/random.h"
 
 namespace grasptune {
 namespace augmentation_test {
@@ -57,6 +61,69 @@ std::vector<uint8_t> Augmented(const PhotometricAugmentation& o, uint64_t seed, 
   std::vector<uint8_t> out(in.size());
   AugmentFrame(o, seed, row, in.data(), out.data(), kW, kH);
   return out;
+}
+
+// The augmentation as first written: the blur's taps clamped at every pixel
+// and std::lround per level. The fast path must give these very bytes (the
+// frames feed the PCA and every module).
+uint8_t ReferenceLevel(double v) { return uint8_t(std::clamp(std::lround(v), 0L, 255L)); }
+
+void ReferenceBlur(std::vector<double>& img, int w, int h, double sigma) {
+  const int r = int(std::ceil(3 * sigma));
+  std::vector<double> k(size_t(2 * r + 1));
+  double sum = 0;
+  for (int i = -r; i <= r; ++i) sum += k[size_t(i + r)] = std::exp(-0.5 * i * i / (sigma * sigma));
+  for (double& v : k) v /= sum;
+  std::vector<double> tmp(img.size());
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      double a = 0;
+      for (int i = -r; i <= r; ++i) a += k[size_t(i + r)] * img[size_t(y) * w + size_t(std::clamp(x + i, 0, w - 1))];
+      tmp[size_t(y) * w + x] = a;
+    }
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      double a = 0;
+      for (int i = -r; i <= r; ++i) a += k[size_t(i + r)] * tmp[size_t(std::clamp(y + i, 0, h - 1)) * w + x];
+      img[size_t(y) * w + x] = a;
+    }
+}
+
+std::vector<uint8_t> ReferenceAugment(const PhotometricAugmentation& o, uint64_t seed, uint64_t row,
+                                      const std::vector<uint8_t>& in, int w, int h) {
+  std::mt19937_64 rng(MixSeed(seed, row));
+  const bool blur = Uniform01(rng) < o.blur_fraction;
+  const double sigma = Uniform(rng, o.blur_sigma_min, o.blur_sigma_max);
+  const bool noise = Uniform01(rng) < o.noise_fraction;
+  const double sd = Uniform(rng, 0, o.noise_sd_max);
+  const bool gain = Uniform01(rng) < o.gain_fraction;
+  const double g = Uniform(rng, 1, o.gain_max);
+  std::vector<double> img(in.begin(), in.end());
+  if (blur) ReferenceBlur(img, w, h, sigma);
+  if (blur || noise || gain)
+    for (double& v : img) v = ReferenceLevel(v);
+  if (noise)
+    for (double& v : img) v = ReferenceLevel(v + sd * Normal(rng));
+  std::vector<uint8_t> out(in.size());
+  for (size_t i = 0; i < out.size(); ++i) out[i] = ReferenceLevel(gain ? img[i] * g : img[i]);
+  return out;
+}
+
+TEST(PhotometricAugmentation, SameBytesAsTheClampedBlurAndLround) {
+  // Frames narrower and lower than the blur's reach too (every tap clamped).
+  PhotometricAugmentation o = Only(1, 0.5, 0.5);
+  o.blur_sigma_min = 0.3;
+  o.blur_sigma_max = 5;
+  for (const auto& [w, h] : std::vector<std::pair<int, int>>{{kW, kH}, {64, 48}, {7, 5}, {1, 1}, {3, 40}, {40, 2}}) {
+    std::vector<uint8_t> in(size_t(w) * h);
+    std::mt19937_64 fill(uint64_t(w * 1000 + h));
+    for (uint8_t& v : in) v = uint8_t(fill() % 256);
+    for (uint64_t row = 0; row < 40; ++row) {
+      std::vector<uint8_t> out(in.size());
+      AugmentFrame(o, 11, row, in.data(), out.data(), w, h);
+      ASSERT_EQ(out, ReferenceAugment(o, 11, row, in, w, h)) << w << "x" << h << " row " << row;
+    }
+  }
 }
 
 TEST(PhotometricAugmentation, DisabledCopiesTheFrame) {
