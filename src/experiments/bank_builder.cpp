@@ -109,15 +109,31 @@ Eigen::MatrixXd AnglesOf(const Dataset& data, const std::vector<size_t>& rows) {
 class FrameSource {
  public:
   FrameSource(const Dataset& data, const FrameNormalizer& fn, const PhotometricAugmentation& augmentation,
-              uint64_t seed, std::vector<size_t> rows, int threads)
+              uint64_t seed, std::vector<size_t> rows, int threads, AugmentedFrameCache* cache)
       : data_(data), pixels_(data.pixels_per_image()) {
     if (!fn.enabled() && !augmentation.enabled) return;
     std::sort(rows.begin(), rows.end());
     rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
     rows_ = std::move(rows);
+    const long blocks = long((rows_.size() + 63) / 64);
+    if (cache && augmentation.enabled) {  // augmented and measured once per run, normalised by this bank's fit
+      const std::vector<const AugmentedFrameCache::Frame*> got =
+          cache->Get(data, augmentation, seed, fn.options(), rows_, threads);
+      normalized_.resize(rows_.size() * pixels_);
+      ParallelFor(blocks, threads, [&](long b) {
+        const size_t r0 = size_t(b) * 64, n = std::min<size_t>(64, rows_.size() - r0);
+        for (size_t r = r0; r < r0 + n; ++r) {
+          uint8_t* to = normalized_.data() + r * pixels_;
+          if (fn.enabled())
+            fn.Normalize(got[r]->pixels.data(), data.width, data.height, got[r]->measure, to);
+          else
+            std::copy_n(got[r]->pixels.data(), pixels_, to);
+        }
+      });
+      return;
+    }
     const std::vector<uint8_t> raw = GatherImages(data, rows_);
     normalized_.resize(raw.size());
-    const long blocks = long((rows_.size() + 63) / 64);
     ParallelFor(blocks, threads, [&](long b) {
       const size_t r0 = size_t(b) * 64, n = std::min<size_t>(64, rows_.size() - r0);
       std::vector<uint8_t> augmented(augmentation.enabled ? pixels_ : 0);
@@ -168,7 +184,8 @@ RowMatrixF FeaturesOf(const ImageProjector& projector, const FrameSource& frames
 
 }  // namespace
 
-PreparedFeatures PrepareFeatures(const Dataset& data, const std::string& source, const BankSpec& spec) {
+PreparedFeatures PrepareFeatures(const Dataset& data, const std::string& source, const BankSpec& spec,
+                                 AugmentedFrameCache* cache) {
   std::string why;
   if (!spec.IsValid(&why)) Fail("train: {}", why);
   Stopwatch clock;
@@ -204,7 +221,7 @@ PreparedFeatures PrepareFeatures(const Dataset& data, const std::string& source,
   for (const auto& p : parts) all_rows.insert(all_rows.end(), p.val.begin(), p.val.end());
   out.augmented = spec.train.augmentation.enabled;
   const FrameSource frames(data, out.normalizer, spec.train.augmentation, DeriveSeed(spec.seed, "augmentation"),
-                           std::move(all_rows), spec.train.threads);
+                           std::move(all_rows), spec.train.threads, cache);
 
   // FE: fitted on the training images of every module, pixels scaled to [0, 1].
   std::shared_ptr<FeatureExtractor> fe =

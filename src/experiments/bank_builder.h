@@ -10,6 +10,7 @@
 #include "bank/module_bank.h"
 #include "model/trained_model.h"  // BankClasses, BankViews
 #include "dataset/dataset.h"
+#include "experiments/augmented_frames.h"
 #include "features/pca.h"
 #include "experiments/metrics.h"
 #include "experiments/split.h"
@@ -64,7 +65,11 @@ struct PreparedFeatures {
 // Split, the image normalisation (when spec.train enables it) and the feature
 // extractor (spec.features, PCA by default) fitted on the training images of
 // every module, features of every module's training and validation frames.
-PreparedFeatures PrepareFeatures(const Dataset& data, const std::string& source, const BankSpec& spec);
+// With `cache`, the augmented training and validation frames (and their
+// measures) come from it, computed there where it lacks them: the same
+// features, once per frame for every bank of a run.
+PreparedFeatures PrepareFeatures(const Dataset& data, const std::string& source, const BankSpec& spec,
+                                 AugmentedFrameCache* cache = nullptr);
 // Trains the modules on `prepared` with spec.train (seed spec.seed); the bank
 // gets its own copy of the feature extractor.
 ModuleBank TrainBank(const Dataset& data, const std::string& source, const BankSpec& spec,

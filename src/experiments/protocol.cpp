@@ -146,7 +146,7 @@ std::vector<MethodRun> RunRepeat(const ExperimentFrames& frames, const std::stri
   b.features = options.features;
   b.train = options.TrainOptions("best");
   b.view_band_deg = spec.jittered_training ? spec.view_band_deg : 0;
-  const PreparedFeatures prep = PrepareFeatures(data, source, b);
+  const PreparedFeatures prep = PrepareFeatures(data, source, b, frames.augmented);
   say(fmt::format("split and {} features on {} images in {:.1f} s", b.features, prep.fe_images, prep.fe_seconds));
 
   std::vector<size_t> test_rows;
@@ -181,10 +181,10 @@ std::vector<MethodRun> RunRepeat(const ExperimentFrames& frames, const std::stri
     BankSpec bp = b;
     bp.train = options.TrainOptions(p);
     BuildSummary s;
-    const std::pair<bool, bool> frames{bp.train.normalization.enabled, bp.train.augmentation.enabled};
-    const bool other = frames != std::pair{b.train.normalization.enabled, b.train.augmentation.enabled};
-    if (other && !other_prep.count(frames)) other_prep.emplace(frames, PrepareFeatures(data, source, bp));
-    banks.emplace(p, TrainBank(data, source, bp, other ? other_prep.at(frames) : prep, &s));
+    const std::pair<bool, bool> kind{bp.train.normalization.enabled, bp.train.augmentation.enabled};
+    const bool other = kind != std::pair{b.train.normalization.enabled, b.train.augmentation.enabled};
+    if (other && !other_prep.count(kind)) other_prep.emplace(kind, PrepareFeatures(data, source, bp, frames.augmented));
+    banks.emplace(p, TrainBank(data, source, bp, other ? other_prep.at(kind) : prep, &s));
     bank_seconds[p] = s.seconds;
     bank_reports[p] = s.train.module_reports;
     say(fmt::format("action-tuned bank ({}) trained in {:.1f} s", p, s.seconds));

@@ -79,6 +79,9 @@ struct ExperimentFrames {
   const Dataset* grid = nullptr;
   const Dataset* jittered = nullptr;
   const Dataset* any_view = nullptr;
+  // Where set, the augmented training frames are shared through it with the
+  // other experiments and repeats of the same data sets (the same results).
+  AugmentedFrameCache* augmented = nullptr;
 };
 
 // One repeat of one experiment: every method of options.methods. `status`

@@ -10,22 +10,16 @@
 namespace grasptune {
 namespace {
 
-// The measure plus the gray-level histogram of the hand region's pixels.
-struct Measured {
-  Framing framing;
-  std::array<int, 256> hist{};
-};
-
 int Median(std::vector<int>& v) {
   const size_t mid = v.size() / 2;
   std::nth_element(v.begin(), v.begin() + long(mid), v.end());
   return v[mid];
 }
 
-Measured Measure(const uint8_t* image, int width, int height, const FrameNormalizationOptions& o,
+FrameMeasure Measure(const uint8_t* image, int width, int height, const FrameNormalizationOptions& o,
                  const std::string& name) {
   if (width < 2 || height < 2) Fail("{}: a {}x{} frame is too small to find a hand in", name, width, height);
-  Measured m;
+  FrameMeasure m;
   Framing& f = m.framing;
   std::vector<int> border;
   border.reserve(size_t(2 * (width + height)));
@@ -167,6 +161,11 @@ Framing MeasureFraming(const uint8_t* image, int width, int height, const FrameN
   return Measure(image, width, height, options, name).framing;
 }
 
+FrameMeasure MeasureFrame(const uint8_t* image, int width, int height, const FrameNormalizationOptions& options,
+                          const std::string& name) {
+  return Measure(image, width, height, options, name);
+}
+
 FrameNormalizer FrameNormalizer::Fit(const FrameNormalizationOptions& options, const uint8_t* images, size_t n,
                                      int width, int height, int threads) {
   std::string why;
@@ -181,7 +180,7 @@ FrameNormalizer FrameNormalizer::Fit(const FrameNormalizationOptions& options, c
   std::vector<Framing> framing(n);
   std::vector<std::array<double, kQuantiles>> quantiles(n);
   ParallelFor(long(n), threads, [&](long i) {
-    const Measured m = Measure(images + size_t(i) * pixels, width, height, options, fmt::format("training frame {}", i));
+    const FrameMeasure m = Measure(images + size_t(i) * pixels, width, height, options, fmt::format("training frame {}", i));
     framing[size_t(i)] = m.framing;
     quantiles[size_t(i)] = Quantiles(m.hist, m.framing.area);
   });
@@ -201,7 +200,12 @@ FrameNormalizer FrameNormalizer::Fit(const FrameNormalizationOptions& options, c
 Framing FrameNormalizer::Normalize(const uint8_t* image, int width, int height, uint8_t* out,
                                    const std::string& name) const {
   GT_CHECK(options_.enabled);
-  const Measured m = Measure(image, width, height, options_, name);
+  return Normalize(image, width, height, Measure(image, width, height, options_, name), out);
+}
+
+Framing FrameNormalizer::Normalize(const uint8_t* image, int width, int height, const FrameMeasure& m,
+                                   uint8_t* out) const {
+  GT_CHECK(options_.enabled);
   const Framing& f = m.framing;
 
   // Gray level -> canonical level: the hand's rank onto the canonical quantiles.

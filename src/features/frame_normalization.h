@@ -63,6 +63,17 @@ struct Framing {
 Framing MeasureFraming(const uint8_t* image, int width, int height, const FrameNormalizationOptions& options,
                        const std::string& name);
 
+// What normalisation measures in a source frame: its framing and the gray-
+// level histogram of the hand region's pixels. It depends on the frame and
+// the options only, not on what a normaliser was fitted on.
+struct FrameMeasure {
+  Framing framing;
+  std::array<int, 256> hist{};
+};
+// Throws Error naming `name` as MeasureFraming does.
+FrameMeasure MeasureFrame(const uint8_t* image, int width, int height, const FrameNormalizationOptions& options,
+                          const std::string& name);
+
 class FrameNormalizer {
  public:
   static constexpr int kQuantiles = 64;
@@ -80,6 +91,9 @@ class FrameNormalizer {
   // One frame of any size -> the canonical width() x height() frame in `out`.
   // Returns what was measured in the source frame.
   Framing Normalize(const uint8_t* image, int width, int height, uint8_t* out, const std::string& name) const;
+  // The same with the frame's measure (MeasureFrame with options()) already
+  // taken, for callers that normalise one frame for several normalisers.
+  Framing Normalize(const uint8_t* image, int width, int height, const FrameMeasure& measure, uint8_t* out) const;
   // n frames of width() x height(), one after another, into out (n frames);
   // errors name "image <first_index + i>".
   void NormalizeBatch(const uint8_t* images, size_t n, uint8_t* out, size_t first_index = 0, int threads = 1) const;

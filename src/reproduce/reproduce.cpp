@@ -11,6 +11,7 @@
 #include <fmt/ranges.h>
 
 #include "dataset/dataset_presets.h"
+#include "experiments/augmented_frames.h"
 #include "experiments/results_files.h"
 #include "experiments/run_cache.h"
 #include "reproduce/reproduce_parts.h"
@@ -119,6 +120,9 @@ ReproduceSummary Reproduce(const ReproduceOptions& a, const ReproduceProgress& p
   const std::filesystem::path& runs_dir = summary.runs_dir;
   std::vector<ReproduceEntry> entries;
   for (const auto& d : datasets) {
+    // The augmented training frames of this data set's experiments and
+    // repeats, each computed once (experiments/augmented_frames.h).
+    AugmentedFrameCache augmented;
     for (const auto& spec : d.experiments) {
       std::vector<size_t> first(options.methods.size());
       for (size_t m = 0; m < options.methods.size(); ++m) {
@@ -157,7 +161,7 @@ ReproduceSummary Reproduce(const ReproduceOptions& a, const ReproduceProgress& p
         const long reused_here = long(options.methods.size() - missing.methods.size());
         if (!missing.methods.empty()) {
           const ExperimentFrames frames{&d.data, spec.jittered_training ? &d.jittered : nullptr,
-                                        spec.any_view ? &d.any_view : nullptr};
+                                        spec.any_view ? &d.any_view : nullptr, &augmented};
           std::vector<MethodRun> runs =
               RunRepeat(frames, d.name + " data set", spec, missing, r, [&](const std::string& s) {
                 if (progress) progress({ReproduceEvent::Kind::kStatus, fmt::format("{}: {}", tag, s)});
