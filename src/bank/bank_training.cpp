@@ -112,11 +112,15 @@ std::string BankTrainSummary::BriefReport() const {
 std::string ModuleReport(const Module& m) {
   const auto& s = m.selection;
   const GridResult& a = s.mdn_grid.at(s.mdn_choice);
-  const GridResult& b = s.mlp_grid.at(s.mlp_choice);
   const std::string skip =
       m.skip.empty() ? std::string()
                      : fmt::format("skip ridge (lambda {:g} x trace/D, val MSE {:.4g}) + ", m.skip.factor,
                                    m.skip.validation_mse);
+  if (s.mlp_choice < 0)  // trained without forward models (BankTrainOptions::train_forward)
+    return fmt::format("{}: {}MDN H={} K={} (val score {:.4g}, {} it, {}), no forward model, {} train / {} val frames",
+                       m.key.Label(), skip, a.hidden, a.kernels, a.validation_score, a.iterations,
+                       TerminationToString(s.mdn_summary.termination), s.train_frames, s.validation_frames);
+  const GridResult& b = s.mlp_grid.at(s.mlp_choice);
   return fmt::format("{}: {}MDN H={} K={} (val score {:.4g}, {} it, {}), forward L={} (val MSE {:.4g}, {} it), "
                      "{} train / {} val frames",
                      m.key.Label(), skip, a.hidden, a.kernels, a.validation_score, a.iterations,
@@ -245,7 +249,8 @@ std::vector<Module> TrainModules(const std::vector<ModuleData>& data, const Bank
   for (int m = 0; m < int(data.size()); ++m) {
     for (int h : options.mdn_hidden)
       for (int k : options.mdn_kernels) jobs.push_back({m, true, h, k});
-    for (int l : options.mlp_hidden) jobs.push_back({m, false, l, 0});
+    if (options.train_forward)
+      for (int l : options.mlp_hidden) jobs.push_back({m, false, l, 0});
   }
   std::vector<JobResult> results(jobs.size());
   std::mutex mu;
@@ -303,7 +308,7 @@ std::vector<Module> TrainModules(const std::vector<ModuleData>& data, const Bank
   }
   for (const auto& m : modules)
     if (!std::isfinite(m.selection.mdn_grid[m.selection.mdn_choice].validation_score) ||
-        !std::isfinite(m.selection.mlp_grid[m.selection.mlp_choice].validation_score))
+        (options.train_forward && !std::isfinite(m.selection.mlp_grid[m.selection.mlp_choice].validation_score)))
       Fail("bank training: every grid point of module {} diverged", m.key.Label());
   if (summary) {
     summary->modules = int(modules.size());

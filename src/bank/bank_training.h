@@ -64,6 +64,11 @@ struct BankTrainOptions {
   PhotometricAugmentation augmentation;  // enabled by the constructor
   uint64_t seed = 1;
   int threads = 0;  // 0: OpenMP's default
+  // false: no forward models (their grid is not trained; each module's
+  // forward stays empty), for callers that use the inverse models alone
+  // (global-mdn). Every job has its own seed, so the inverse models are the
+  // same either way. Not in ToJson: a bank needs its forward models.
+  bool train_forward = true;
   BankTrainOptions();
   // One grid point per network (H=9, K=4, L=9): smoke tests, not the paper.
   void UseQuickGrid();

@@ -20,9 +20,9 @@ class GlobalMdn : public Baseline {
     if (!d.train) Fail("global-mdn: no training options");
     if (d.x_train.rows() == 0 || d.x_val.rows() == 0) Fail("global-mdn: needs training and validation frames");
     // One module on the pooled frames, trained as the bank trains its modules;
-    // its forward model is not used, so one grid point of it is enough.
+    // its forward model would not be used, so none is trained.
     BankTrainOptions o = *d.train;
-    o.mlp_hidden = {o.mlp_hidden.front()};
+    o.train_forward = false;
     o.seed = DeriveSeed(d.seed, "global-mdn");
     o.threads = d.threads;
     std::vector<ModuleData> pooled(1);

@@ -439,3 +439,50 @@ TEST(OldModelFiles, AFormatFromTheFutureIsRefusedByName) {
 }
 }  // namespace
 }  // namespace grasptune
+
+namespace grasptune {
+namespace train_forward_test {
+
+// Without forward models (global-mdn's case) the inverse models and their
+// selection are those of a full training, bit for bit (every job has its own
+// seed), and no forward grid point is trained.
+TEST(BankTraining, WithoutForwardModelsTheInverseModelsAreTheSame) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g(0, 1);
+  const Eigen::MatrixXd a = Eigen::MatrixXd::NullaryExpr(5, kNumAngles, [&] { return 10 * g(rng); });
+  auto make = [&](int n, Eigen::MatrixXd* x, Eigen::MatrixXd* t) {
+    *x = Eigen::MatrixXd::NullaryExpr(n, 5, [&] { return g(rng); });
+    *t = ((*x) * a).array() + 40;
+    *t += Eigen::MatrixXd::NullaryExpr(n, kNumAngles, [&] { return 3 * g(rng); });
+  };
+  std::vector<ModuleData> data(2);
+  data[0].key = {"PG", 0, 0};
+  data[1].key = {"WH", 0, 0};
+  for (auto& d : data) {
+    make(120, &d.x_train, &d.t_train);
+    make(60, &d.x_val, &d.t_val);
+  }
+  BankTrainOptions o = grasptune::testing::SmallGrid();
+  o.mdn.optimizer_options.max_iterations = 20;
+  o.mlp.optimizer_options.max_iterations = 20;
+  o.threads = 2;
+  BankTrainSummary full_summary, inverse_summary;
+  const std::vector<Module> full = TrainModules(data, o, &full_summary);
+  o.train_forward = false;
+  const std::vector<Module> inverse = TrainModules(data, o, &inverse_summary);
+  ASSERT_EQ(inverse.size(), full.size());
+  EXPECT_EQ(inverse_summary.jobs, full_summary.jobs - int(data.size() * o.mlp_hidden.size()));
+  const Eigen::MatrixXd x = data[0].x_val;
+  for (size_t m = 0; m < full.size(); ++m) {
+    EXPECT_TRUE(inverse[m].selection.mlp_grid.empty());
+    EXPECT_EQ(inverse[m].selection.mdn_choice, full[m].selection.mdn_choice);
+    ASSERT_EQ(inverse[m].selection.mdn_grid.size(), full[m].selection.mdn_grid.size());
+    for (size_t j = 0; j < full[m].selection.mdn_grid.size(); ++j)
+      EXPECT_EQ(inverse[m].selection.mdn_grid[j].validation_score, full[m].selection.mdn_grid[j].validation_score);
+    EXPECT_EQ(ModuleCandidates(inverse[m], x), ModuleCandidates(full[m], x));
+    EXPECT_NE(inverse_summary.module_reports[m].find("no forward model"), std::string::npos);
+  }
+}
+
+}  // namespace train_forward_test
+}  // namespace grasptune
