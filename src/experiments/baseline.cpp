@@ -60,6 +60,24 @@ BankCandidates ComputeCandidates(const ModuleBank& bank, const Eigen::MatrixXd& 
   return c;
 }
 
+std::shared_ptr<const BankCandidates> CandidateMemo::Get(const ModuleBank& bank, const Eigen::MatrixXd& x,
+                                                         MdnReadout readout) {
+  for (const Entry& e : entries_)
+    if (e.bank == &bank && e.readout == readout && e.x.rows() == x.rows() && e.x.cols() == x.cols() && e.x == x)
+      return e.candidates;
+  constexpr size_t kKept = 4;  // validation and test frames, both read-outs
+  if (entries_.size() >= kKept) entries_.erase(entries_.begin());
+  entries_.push_back({&bank, readout, x, std::make_shared<const BankCandidates>(ComputeCandidates(bank, x, readout))});
+  ++computed_;
+  return entries_.back().candidates;
+}
+
+std::shared_ptr<const BankCandidates> SharedCandidates(CandidateMemo* memo, const ModuleBank& bank,
+                                                       const Eigen::MatrixXd& x, MdnReadout readout) {
+  if (memo) return memo->Get(bank, x, readout);
+  return std::make_shared<const BankCandidates>(ComputeCandidates(bank, x, readout));
+}
+
 int SmallestErrorModule(const BankCandidates& c, long i) {
   int best = 0;
   for (int j = 1; j < int(c.errors.cols()); ++j)

@@ -49,6 +49,8 @@
 
 namespace grasptune {
 
+class CandidateMemo;
+
 struct BaselineFitData {
   Eigen::MatrixXd x_train, t_train, x_val, t_val;  // pooled over the experiment's modules
   // Module index (in `bank`) of each validation frame's own module.
@@ -60,6 +62,8 @@ struct BaselineFitData {
   const BankTrainOptions* train = nullptr;  // grid and training options (global-mdn)
   uint64_t seed = 1;
   int threads = 0;
+  // Where set, the methods on the bank share their candidates through it.
+  std::shared_ptr<CandidateMemo> candidates;
 };
 
 struct BaselineTestData {
@@ -72,6 +76,8 @@ struct BaselineTestData {
   // N, the test action (seen from one view) each frame belongs to; its frames
   // lie in frame order (sequence: which frames form a whole action).
   std::vector<int> sequence;
+  // Where set, the methods on the bank share their candidates through it.
+  std::shared_ptr<CandidateMemo> candidates;
 };
 
 struct BaselineOutput {
@@ -117,6 +123,33 @@ struct BankCandidates {
 };
 BankCandidates ComputeCandidates(const ModuleBank& bank, const Eigen::MatrixXd& x,
                                  MdnReadout readout = MdnReadout::kLargestPrior);
+// ComputeCandidates once for the methods that read the same bank's
+// candidates of the same features (soft, sequence, fallback and blend all
+// read those of the test frames, three of them those of the validation
+// frames). An entry is found by the bank, the read-out and the values of x,
+// so a memo shared with a copy of the data whose x changed (ROBUST's
+// perturbed frames) computes afresh; it keeps the last few entries. For one
+// thread at a time.
+class CandidateMemo {
+ public:
+  std::shared_ptr<const BankCandidates> Get(const ModuleBank& bank, const Eigen::MatrixXd& x,
+                                            MdnReadout readout = MdnReadout::kLargestPrior);
+  int computed() const { return computed_; }  // entries computed so far
+
+ private:
+  struct Entry {
+    const ModuleBank* bank;
+    MdnReadout readout;
+    Eigen::MatrixXd x;
+    std::shared_ptr<const BankCandidates> candidates;
+  };
+  std::vector<Entry> entries_;  // newest last
+  int computed_ = 0;
+};
+// memo->Get, or ComputeCandidates where memo is null.
+std::shared_ptr<const BankCandidates> SharedCandidates(CandidateMemo* memo, const ModuleBank& bank,
+                                                       const Eigen::MatrixXd& x,
+                                                       MdnReadout readout = MdnReadout::kLargestPrior);
 // The module of frame i with the smallest error, the first one on a tie (the
 // paper's selection, as ModuleBank::Estimate makes it).
 int SmallestErrorModule(const BankCandidates& c, long i);

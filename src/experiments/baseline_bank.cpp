@@ -79,7 +79,8 @@ class Soft : public Baseline {
     if (!d.bank) Fail("soft: needs the trained bank");
     if (d.x_val.rows() == 0) Fail("soft: needs validation frames");
     bank_ = d.bank;
-    const BankCandidates c = ComputeCandidates(*bank_, d.x_val);
+    const auto shared = SharedCandidates(d.candidates.get(), *bank_, d.x_val);
+    const BankCandidates& c = *shared;
     scale_ = MedianSmallestError(c.errors);
     best_ = INFINITY;
     // factor 0: hard selection (the action-tuned rule), so soft can only match or beat it on validation.
@@ -93,7 +94,7 @@ class Soft : public Baseline {
   }
   BaselineOutput Predict(const BaselineTestData& test) const override {
     BaselineOutput out;
-    out.angles = Combine(ComputeCandidates(*bank_, test.x), factor_ * scale_, &out.selected);
+    out.angles = Combine(*SharedCandidates(test.candidates.get(), *bank_, test.x), factor_ * scale_, &out.selected);
     return out;
   }
   std::string Describe() const override {

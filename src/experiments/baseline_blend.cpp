@@ -47,7 +47,8 @@ class Blend : public Baseline {
     neighbours_ = FindNeighbours(*bank_);
   }
   BaselineOutput Predict(const BaselineTestData& test) const override {
-    const BankCandidates c = ComputeCandidates(*bank_, test.x);
+    const auto shared = SharedCandidates(test.candidates.get(), *bank_, test.x);
+    const BankCandidates& c = *shared;
     BaselineOutput out;
     out.angles.resize(test.x.rows(), c.candidates.empty() ? 0 : c.candidates.front().cols());
     out.selected.assign(size_t(test.x.rows()), 0);
@@ -94,7 +95,8 @@ class Peak : public Baseline {
     bank_ = d.bank;
   }
   BaselineOutput Predict(const BaselineTestData& test) const override {
-    const BankCandidates c = ComputeCandidates(*bank_, test.x, MdnReadout::kHighestPeak);
+    const auto shared = SharedCandidates(test.candidates.get(), *bank_, test.x, MdnReadout::kHighestPeak);
+    const BankCandidates& c = *shared;
     BaselineOutput out;
     out.angles.resize(test.x.rows(), c.candidates.empty() ? 0 : c.candidates.front().cols());
     out.selected.assign(size_t(test.x.rows()), 0);

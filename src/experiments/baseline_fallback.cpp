@@ -24,7 +24,8 @@ class Fallback : public Baseline {
       Fail("fallback: needs validation frames with their modules");
     bank_ = d.bank;
     map_ = FitRidge(d.x_train, d.t_train, d.x_val, d.t_val);
-    const BankCandidates c = ComputeCandidates(*bank_, d.x_val);
+    const auto shared = SharedCandidates(d.candidates.get(), *bank_, d.x_val);
+    const BankCandidates& c = *shared;
     limit_.assign(size_t(bank_->num_modules()), 0.0);
     for (long i = 0; i < c.errors.rows(); ++i) {
       const int m = d.val_module[size_t(i)];
@@ -32,7 +33,8 @@ class Fallback : public Baseline {
     }
   }
   BaselineOutput Predict(const BaselineTestData& test) const override {
-    const BankCandidates c = ComputeCandidates(*bank_, test.x);
+    const auto shared = SharedCandidates(test.candidates.get(), *bank_, test.x);
+    const BankCandidates& c = *shared;
     const Eigen::MatrixXd pooled = map_.Apply(test.x);
     BaselineOutput out;
     out.angles.resize(test.x.rows(), c.errors.cols() > 0 ? c.candidates.front().cols() : 0);

@@ -60,7 +60,8 @@ class Sequence : public Baseline {
     if (d.val_sequence.size() != size_t(d.x_val.rows())) Fail("sequence: every validation frame needs its action");
     bank_ = d.bank;
     keys_ = Keys(*bank_);
-    const BankCandidates c = ComputeCandidates(*bank_, d.x_val);
+    const auto shared = SharedCandidates(d.candidates.get(), *bank_, d.x_val);
+    const BankCandidates& c = *shared;
     options_.error_scale = MedianSmallestError(c.errors);
     best_ = INFINITY;
     for (double cost : {0.0, 1.0, 4.0, 16.0, 64.0, std::numeric_limits<double>::infinity()}) {
@@ -76,7 +77,7 @@ class Sequence : public Baseline {
   BaselineOutput Predict(const BaselineTestData& test) const override {
     if (test.sequence.size() != size_t(test.x.rows())) Fail("sequence: every test frame needs its action");
     BaselineOutput out;
-    out.angles = Decode(ComputeCandidates(*bank_, test.x), keys_, test.sequence, options_, &out.selected);
+    out.angles = Decode(*SharedCandidates(test.candidates.get(), *bank_, test.x), keys_, test.sequence, options_, &out.selected);
     return out;
   }
   std::string Describe() const override {

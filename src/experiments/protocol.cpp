@@ -240,6 +240,9 @@ std::vector<MethodRun> RunRepeat(const ExperimentFrames& frames, const std::stri
   fit.seed = seed;
   fit.threads = options.threads;
   if (banks.count("best")) fit.bank = &banks.at("best");
+  // The methods on the bank read the same candidates: computed once.
+  fit.candidates = std::make_shared<CandidateMemo>();
+  test.candidates = fit.candidates;
 
   std::vector<MethodRun> runs;
   std::vector<std::unique_ptr<Baseline>> fitted(options.methods.size());  // kept for ROBUST
