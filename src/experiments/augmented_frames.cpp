@@ -46,4 +46,9 @@ size_t AugmentedFrameCache::size() const {
   return n;
 }
 
+void AugmentedFrameCache::Release(const Dataset& data) {
+  std::lock_guard<std::mutex> lock(mu_);
+  for (auto it = frames_.begin(); it != frames_.end();) it = std::get<0>(it->first) == &data ? frames_.erase(it) : std::next(it);
+}
+
 }  // namespace grasptune

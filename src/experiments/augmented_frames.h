@@ -37,6 +37,8 @@ class AugmentedFrameCache {
                                 const FrameNormalizationOptions& normalization, const std::vector<size_t>& rows,
                                 int threads);
   size_t size() const;  // frames held
+  // Forgets the frames of `data` (every seed): for a caller done with it.
+  void Release(const Dataset& data);
 
  private:
   // (data set, seed, the augmentation's and the normalisation's options as text).

@@ -123,7 +123,13 @@ ReproduceSummary Reproduce(const ReproduceOptions& a, const ReproduceProgress& p
     // The augmented training frames of this data set's experiments and
     // repeats, each computed once (experiments/augmented_frames.h).
     AugmentedFrameCache augmented;
-    for (const auto& spec : d.experiments) {
+    for (size_t e = 0; e < d.experiments.size(); ++e) {
+      const ExperimentSpec& spec = d.experiments[e];
+      // The frames of the grid no later experiment trains on are let go (a
+      // frame is 13 kB, a repeat's frames of one data set near 80 MB).
+      if (std::all_of(d.experiments.begin() + long(e), d.experiments.end(),
+                      [](const ExperimentSpec& s) { return s.jittered_training; }))
+        augmented.Release(d.data);
       std::vector<size_t> first(options.methods.size());
       for (size_t m = 0; m < options.methods.size(); ++m) {
         first[m] = entries.size();

@@ -2,7 +2,7 @@
 // are AugmentFrame's and their measures MeasureFrame's; features prepared
 // through it are those prepared without it, bit for bit, for a second bank
 // on other classes and views too, which reuses the frames it shares with the
-// first; another seed is another entry.
+// first; another seed is another entry; Release forgets a data set's frames.
 #include "experiments/augmented_frames.h"
 
 #include <gtest/gtest.h>
@@ -93,6 +93,11 @@ TEST(AugmentedFrameCache, FramesAreAugmentFramesAndTheirMeasures) {
   const auto again = cache.Get(data, best.augmentation, 21, best.normalization, {5}, 1);
   EXPECT_EQ(again.front(), got[1]);
   EXPECT_EQ(cache.size(), 2 * rows.size());
+  // Released: every seed of that data set goes, another data set's stays.
+  Dataset other = data;
+  cache.Get(other, best.augmentation, 21, best.normalization, {1}, 1);
+  cache.Release(data);
+  EXPECT_EQ(cache.size(), 1u);
 }
 
 }  // namespace augmented_frames_test
