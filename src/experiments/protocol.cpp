@@ -146,7 +146,7 @@ std::vector<MethodRun> RunRepeat(const ExperimentFrames& frames, const std::stri
   b.features = options.features;
   b.train = options.TrainOptions("best");
   b.view_band_deg = spec.jittered_training ? spec.view_band_deg : 0;
-  const PreparedFeatures prep = PrepareFeatures(data, source, b);
+  const PreparedFeatures prep = PrepareFeatures(data, source, b, frames.augmented);
   say(fmt::format("split and {} features on {} images in {:.1f} s", b.features, prep.fe_images, prep.fe_seconds));
 
   std::vector<size_t> test_rows;
@@ -182,11 +182,11 @@ std::vector<MethodRun> RunRepeat(const ExperimentFrames& frames, const std::stri
     BankSpec bp = b;
     bp.train = options.TrainOptions(p);
     BuildSummary s;
-    const FeatureKey frames{bp.train.normalization.enabled, bp.train.augmentation.enabled, bp.Components()};
+    const FeatureKey kind{bp.train.normalization.enabled, bp.train.augmentation.enabled, bp.Components()};
     const bool other =
-        frames != FeatureKey{b.train.normalization.enabled, b.train.augmentation.enabled, b.Components()};
-    if (other && !other_prep.count(frames)) other_prep.emplace(frames, PrepareFeatures(data, source, bp));
-    banks.emplace(p, TrainBank(data, source, bp, other ? other_prep.at(frames) : prep, &s));
+        kind != FeatureKey{b.train.normalization.enabled, b.train.augmentation.enabled, b.Components()};
+    if (other && !other_prep.count(kind)) other_prep.emplace(kind, PrepareFeatures(data, source, bp, frames.augmented));
+    banks.emplace(p, TrainBank(data, source, bp, other ? other_prep.at(kind) : prep, &s));
     bank_seconds[p] = s.seconds;
     bank_reports[p] = s.train.module_reports;
     say(fmt::format("action-tuned bank ({}) trained in {:.1f} s", p, s.seconds));
@@ -242,6 +242,9 @@ std::vector<MethodRun> RunRepeat(const ExperimentFrames& frames, const std::stri
   fit.seed = seed;
   fit.threads = options.threads;
   if (banks.count("best")) fit.bank = &banks.at("best");
+  // The methods on the bank read the same candidates: computed once.
+  fit.candidates = std::make_shared<CandidateMemo>();
+  test.candidates = fit.candidates;
 
   std::vector<MethodRun> runs;
   std::vector<std::unique_ptr<Baseline>> fitted(options.methods.size());  // kept for ROBUST

@@ -11,6 +11,7 @@
 #include <fmt/ranges.h>
 
 #include "dataset/dataset_presets.h"
+#include "experiments/augmented_frames.h"
 #include "experiments/results_files.h"
 #include "experiments/run_cache.h"
 #include "reproduce/reproduce_parts.h"
@@ -120,7 +121,16 @@ ReproduceSummary Reproduce(const ReproduceOptions& a, const ReproduceProgress& p
   const std::filesystem::path& runs_dir = summary.runs_dir;
   std::vector<ReproduceEntry> entries;
   for (const auto& d : datasets) {
-    for (const auto& spec : d.experiments) {
+    // The augmented training frames of this data set's experiments and
+    // repeats, each computed once (experiments/augmented_frames.h).
+    AugmentedFrameCache augmented;
+    for (size_t e = 0; e < d.experiments.size(); ++e) {
+      const ExperimentSpec& spec = d.experiments[e];
+      // The frames of the grid no later experiment trains on are let go (a
+      // frame is 13 kB, a repeat's frames of one data set near 80 MB).
+      if (std::all_of(d.experiments.begin() + long(e), d.experiments.end(),
+                      [](const ExperimentSpec& s) { return s.jittered_training; }))
+        augmented.Release(d.data);
       std::vector<size_t> first(options.methods.size());
       for (size_t m = 0; m < options.methods.size(); ++m) {
         first[m] = entries.size();
@@ -158,7 +168,7 @@ ReproduceSummary Reproduce(const ReproduceOptions& a, const ReproduceProgress& p
         const long reused_here = long(options.methods.size() - missing.methods.size());
         if (!missing.methods.empty()) {
           const ExperimentFrames frames{&d.data, spec.jittered_training ? &d.jittered : nullptr,
-                                        spec.any_view ? &d.any_view : nullptr};
+                                        spec.any_view ? &d.any_view : nullptr, &augmented};
           std::vector<MethodRun> runs =
               RunRepeat(frames, d.name + " data set", spec, missing, r, [&](const std::string& s) {
                 if (progress) progress({ReproduceEvent::Kind::kStatus, fmt::format("{}: {}", tag, s)});
