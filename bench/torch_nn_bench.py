@@ -1,17 +1,19 @@
 #!/usr/bin/python3
 """PyTorch peer of bench/nn_bench.cpp: one full-batch loss + gradient of the
 same MDN (N=2000, D=30, H=9, K=10, Ndof=16) and MLP (16 -> 9 tanh -> 30,
-N=2000), in float64 like ours, on CPU with 2 threads.
+N=2000), on CPU with 2 threads, in PyTorch's default float32 (what a user
+runs) or, with --float64, in double precision like ours.
 
-Run: /usr/bin/python3 bench/torch_nn_bench.py  (needs python3-torch)."""
+Run: /usr/bin/python3 bench/torch_nn_bench.py [--float64]  (needs python3-torch)."""
 import math
+import sys
 import time
 
 import torch
 
 torch.set_num_threads(2)
 torch.manual_seed(1)
-DTYPE = torch.float64
+DTYPE = torch.float64 if "--float64" in sys.argv[1:] else torch.float32
 
 
 def timeit(fn, min_seconds=1.0):
@@ -61,6 +63,6 @@ def mlp_case(n=2000, sizes=(16, 9, 30)):
 
 
 if __name__ == "__main__":
-    print(f"torch {torch.__version__}, {torch.get_num_threads()} threads, float64")
+    print(f"torch {torch.__version__}, {torch.get_num_threads()} threads, {str(DTYPE).replace('torch.', '')}")
     for name, case in (("MdnEpoch", mdn_case()), ("MlpEpoch", mlp_case())):
         print(f"torch_{name}: {timeit(case) * 1e6:.0f} us per loss+gradient")
