@@ -191,7 +191,10 @@ std::vector<MethodRun> RunRepeat(const ExperimentFrames& frames, const std::stri
     bank_reports[p] = s.train.module_reports;
     say(fmt::format("action-tuned bank ({}) trained in {:.1f} s", p, s.seconds));
   }
-  const ModuleBank& best = banks.at(presets.front() == "best" ? "best" : presets.front());
+  // The bank whose features the baselines use: `best`'s (they were fitted on
+  // `prep`, best's frames and D) wherever there are baselines, whatever
+  // preset of action-tuned came first.
+  const ModuleBank& best = banks.count("best") ? banks.at("best") : banks.at(presets.front());
 
   EstimateOptions eo;
   eo.threads = options.threads;

@@ -232,6 +232,24 @@ TEST(Protocol, RobustAddsPerturbedMetricsAndLeavesTheRunAlone) {
   }
 }
 
+// The baselines are fitted on best's features, so they are tested on best's
+// too, even where action-tuned with preset paper (raw frames) comes first.
+TEST(Protocol, BaselinesUseBestsFeaturesWhateverPresetComesFirst) {
+  const ProtocolFixture& f = SharedProtocolRuns();
+  ProtocolOptions p = SmallProtocol();
+  p.methods = {{"action-tuned", "paper"}, {"ridge", "best"}};
+  const std::vector<MethodRun> paper_first = RunRepeat(f.data, "small set", f.specs[0], p, 0);
+  p.methods = {{"ridge", "best"}};
+  const std::vector<MethodRun> alone = RunRepeat(f.data, "small set", f.specs[0], p, 0);
+  ASSERT_EQ(paper_first.size(), 2u);
+  ASSERT_EQ(alone.size(), 1u);
+  const MethodRun& a = paper_first[1];
+  const MethodRun& b = alone[0];
+  ASSERT_EQ(a.predictions.size(), b.predictions.size());
+  for (size_t i = 0; i < a.predictions.size(); ++i)
+    ASSERT_EQ(a.predictions[i].estimate, b.predictions[i].estimate) << "frame " << i;
+}
+
 TEST(Protocol, OptionsAreChecked) {
   ProtocolOptions p = SmallProtocol();
   std::string why;
