@@ -134,11 +134,18 @@ Dataset ReadDatasetInThisProcess(const fs::path& path) {
   // Every stored byte expands at most 1032-fold under deflate (and chunks
   // never written are refused), so a shape claiming more than that is damaged;
   // checked before the arrays are allocated.
-  const double claimed = double(n) * (double(d.pixels_per_image()) + (kNumAngles + 5) * 4.0);
+  // (From the shape itself: an int of Dataset's width or height could wrap.)
+  const double claimed = double(n) * (double(image_dims[1]) * double(image_dims[2]) + (kNumAngles + 5) * 4.0);
   const double file_bytes = double(fs::file_size(path, ec));
   if (claimed > 1100.0 * file_bytes + 65536.0)
     Fail("data set file '{}' claims {} frames of {}x{} pixels, more than a file of {} bytes can hold (damaged file?)",
-         name, n, d.width, d.height, file_bytes);
+         name, n, image_dims[2], image_dims[1], file_bytes);
+  // A side beyond this is damage (and would not fit Dataset's int width and
+  // height), even in a file of no frames.
+  constexpr hsize_t kMaxSide = hsize_t(1) << 16;
+  if (image_dims[1] > kMaxSide || image_dims[2] > kMaxSide)
+    Fail("data set file '{}': dataset 'images' claims frames of {}x{} pixels, more than {} on a side (damaged file?)",
+         name, image_dims[2], image_dims[1], kMaxSide);
   d.images.resize(n * d.pixels_per_image());
   d.joints.resize(n * kNumAngles);
   d.grasp_class.resize(n);

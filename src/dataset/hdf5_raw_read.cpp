@@ -207,10 +207,15 @@ void ReadElements(hid_t ds, hid_t mem_type, void* out, const std::string& name, 
   std::vector<hsize_t> dims(static_cast<size_t>(rank));
   H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
   size_t count = 1;
-  for (hsize_t d : dims) count *= size_t(d);
+  for (hsize_t d : dims)
+    if (__builtin_mul_overflow(count, size_t(d), &count))
+      Fail("data set file '{}': dataset '{}' claims more elements than can be addressed (damaged file?)", path, name);
   if (count == 0) return;
   const size_t file_size = H5Tget_size(type.get()), mem_size = H5Tget_size(mem_type);
-  std::vector<unsigned char> bytes(count * std::max(file_size, mem_size), 0);
+  size_t total = 0;
+  if (__builtin_mul_overflow(count, std::max(file_size, mem_size), &total))
+    Fail("data set file '{}': dataset '{}' claims more bytes than can be addressed (damaged file?)", path, name);
+  std::vector<unsigned char> bytes(total, 0);
   Handle dcpl(H5Dget_create_plist(ds), H5Pclose);
   const H5D_layout_t layout = dcpl.valid() ? H5Pget_layout(dcpl.get()) : H5D_LAYOUT_ERROR;
   if (layout == H5D_CONTIGUOUS)

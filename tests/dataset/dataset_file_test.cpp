@@ -534,6 +534,14 @@ TEST(DatasetFile, FuzzedShapeBeyondTheFileSizeIsAnErrorNotAnAllocation) {
   EXPECT_NE(e.find("more than a file of"), std::string::npos) << e;
 }
 
+TEST(DatasetFile, FuzzedImageHeightBeyondAnIntIsAnErrorNotAnAllocation) {
+  // Found by fuzz_hdf5 in grasptune's own code: images of 9 x (2^48 + 12) x
+  // 16; the height, cast to int, was 12, so the size check passed and the
+  // read allocated 2^52 bytes. The check now takes the shape as stored.
+  const std::string e = KnownCrashError("hdf5-image-height-beyond-int.h5");
+  EXPECT_NE(e.find("more than a file of"), std::string::npos) << e;
+}
+
 TEST(DatasetFile, EveryKnownCrashIsAnErrorNamingTheFile) {
   // Under ASan (make test-sanitize) this also shows that the crashes inside
   // libhdf5 stay in ReadDataset's child process.
