@@ -226,7 +226,7 @@ PreparedFeatures PrepareFeatures(const Dataset& data, const std::string& source,
   // FE: fitted on the training images of every module, pixels scaled to [0, 1].
   // The preset's D (spec.components 0) is at most the training images, so
   // that a small data set still trains; a D asked for is taken as it is.
-  const int d = spec.components > 0 ? spec.components : std::min<int>(spec.Components(), int(fe_rows.size()));
+  const int d = spec.components > 0 ? spec.components : std::min<int>(spec.train.default_components, int(fe_rows.size()));
   std::shared_ptr<FeatureExtractor> fe = MakeFeatureExtractor({spec.features, d, data.height, data.width});
   {
     const size_t pix = data.pixels_per_image();

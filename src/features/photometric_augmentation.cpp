@@ -107,13 +107,11 @@ void AugmentFrame(const PhotometricAugmentation& o, uint64_t seed, uint64_t row,
   if (blur) GaussianBlur(img, width, height, sigma);
   if (blur || noise || gain)  // the camera's levels are integers before noise and gain
     for (double& v : img) v = GrayLevel(v);
-  if (noise)  // Box-Muller, both values of each pair: one log, sqrt and sincos per two pixels
+  if (noise)  // both values of each Box-Muller pair: one log, sqrt and sincos per two pixels
     for (size_t i = 0; i < pixels; i += 2) {
-      const double u1 = 1.0 - Uniform01(rng);  // (0, 1]
-      const double t = 6.283185307179586 * Uniform01(rng);
-      const double r = sd * std::sqrt(-2.0 * std::log(u1));
-      img[i] = GrayLevel(img[i] + r * std::cos(t));
-      if (i + 1 < pixels) img[i + 1] = GrayLevel(img[i + 1] + r * std::sin(t));
+      const auto [a, b] = ScaledNormalPair(rng, sd);
+      img[i] = GrayLevel(img[i] + a);
+      if (i + 1 < pixels) img[i + 1] = GrayLevel(img[i + 1] + b);
     }
   for (size_t i = 0; i < pixels; ++i) out[i] = GrayLevel(gain ? img[i] * g : img[i]);
 }

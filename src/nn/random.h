@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <utility>
 
 #include "util/random_bits.h"
 
@@ -23,6 +24,14 @@ inline double Normal(std::mt19937_64& rng) {
   double u1 = 1.0 - Uniform01(rng);  // (0, 1]
   double u2 = Uniform01(rng);
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+}
+// Both values of one Box-Muller pair, times `scale` (the same two draws as
+// Normal; the first value is Normal's times scale).
+inline std::pair<double, double> ScaledNormalPair(std::mt19937_64& rng, double scale) {
+  const double u1 = 1.0 - Uniform01(rng);  // (0, 1]
+  const double t = 6.283185307179586 * Uniform01(rng);
+  const double r = scale * std::sqrt(-2.0 * std::log(u1));
+  return {r * std::cos(t), r * std::sin(t)};
 }
 // Index in [0, n).
 inline int UniformIndex(std::mt19937_64& rng, int n) {
